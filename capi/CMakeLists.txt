@@ -1,0 +1,53 @@
+# The stable C ABI: libepcontact.so.<ABI> (only epc_* exported) and libepcontact.a.
+set(EPC_CAPI_SOURCES src/status.cpp src/law.cpp src/contact.cpp src/api_table.cpp)
+
+add_library(epcontact SHARED ${EPC_CAPI_SOURCES} $<TARGET_OBJECTS:epcontact_core>)
+add_library(epcontact_static STATIC ${EPC_CAPI_SOURCES} $<TARGET_OBJECTS:epcontact_core>)
+foreach(target epcontact epcontact_static)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
+  target_link_libraries(${target} PRIVATE Eigen3::Eigen)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+endforeach()
+set_target_properties(epcontact PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${EPC_ABI_VERSION}
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/epcontact.map)
+target_compile_definitions(epcontact PRIVATE EPC_BUILDING_SHARED)
+# Belt and braces with -fvisibility=hidden: the version script exports epc_* and nothing else.
+target_link_options(epcontact PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/epcontact.map"
+                    "LINKER:--no-undefined")
+set_target_properties(epcontact_static PROPERTIES OUTPUT_NAME epcontact)
+target_compile_definitions(epcontact_static PUBLIC EPC_STATIC)
+add_library(epcontact::epcontact ALIAS epcontact)
+add_library(epcontact::epcontact_static ALIAS epcontact_static)
+
+if(EPC_BUILD_CLI)
+  find_package(CLI11 REQUIRED)
+  add_executable(epcontact_cli cli/main.cpp cli/options.cpp)
+  set_target_properties(epcontact_cli PROPERTIES OUTPUT_NAME epcontact)
+  target_link_libraries(epcontact_cli PRIVATE epcontact CLI11::CLI11)
+  target_compile_options(epcontact_cli PRIVATE -Wall -Wextra)
+  install(TARGETS epcontact_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+install(TARGETS epcontact epcontact_static EXPORT epcontactTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES include/epcontact/epcontact.h include/epcontact/epcontact_export.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/epcontact)
+install(EXPORT epcontactTargets NAMESPACE epcontact:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/epcontact)
+
+include(CMakePackageConfigHelpers)
+configure_package_config_file(epcontactConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/epcontactConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/epcontact)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/epcontactConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/epcontactConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/epcontactConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/epcontact)
+configure_file(epcontact.pc.in ${CMAKE_CURRENT_BINARY_DIR}/epcontact.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/epcontact.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

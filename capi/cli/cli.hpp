@@ -1,0 +1,52 @@
+// The epcontact command-line tool: a thin client of the C ABI (it links libepcontact.so like any host).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "epcontact/epcontact.h"
+
+namespace epcontact::cli {
+
+// A user error: printed as one line on stderr, exit code 2.
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// Throws UsageError with the C library's message if status is not EPC_OK.
+void check(int32_t status, const std::string& context);
+
+// The material and pair flags shared by `curve` and `restitution`.
+struct PairOptions {
+    std::string law = "thornton";
+    double youngs_modulus = 0, poisson_ratio = -1, yield_stress = 0, radius = 0;
+    std::string second_body = "flat";
+    double radius2 = 0, youngs_modulus2 = 0, poisson_ratio2 = -1, yield_stress2 = 0;
+    double yield_pressure_factor = 0;
+    std::vector<double> parameters;
+
+    void add_to(CLI::App& command);
+    // The law config (materials of sphere 2 default to sphere 1's), after checking the flags.
+    epc_law_config config() const;
+    // R* of the pair (R for a flat).
+    double effective_radius() const;
+    bool flat() const { return second_body == "flat"; }
+};
+
+// An owning law handle.
+struct Law {
+    epc_law* handle = nullptr;
+    explicit Law(const epc_law_config& config);
+    ~Law() { epc_law_destroy(&handle); }
+    Law(const Law&) = delete;
+    Law& operator=(const Law&) = delete;
+};
+
+// "0,50dy,0,75dy": turning points in metres, or in multiples of δ_y with the suffix "dy".
+std::vector<double> parse_path(const std::string& text, double yield_overlap);
+std::vector<double> parse_list(const std::string& text, const std::string& flag);
+
+}  // namespace epcontact::cli

@@ -1,0 +1,292 @@
+/*
+ * epcontact — normal contact force–displacement laws for elastic–plastic spheres.
+ *
+ * The stable C ABI. Everything a host (DEM code, FEM user subroutine, Python, Fortran, a dlopen loader)
+ * needs goes through this header. Rules that hold for every function:
+ *
+ *   - SI units everywhere (m, N, Pa, kg, s).
+ *   - Every function that can fail returns an int32_t status: EPC_OK (0) or a negative EPC_ERR_* code.
+ *     On failure, epc_last_error() returns a thread-local message naming the offending parameter and value,
+ *     and NO output or state passed to the call has been modified ("a rejected call leaves state untouched").
+ *   - No C++ exception, no C++ type and no `bool` cross this boundary; no varargs; no struct is returned by value.
+ *   - Structs passed in start with `struct_size` (set it to sizeof(the struct)); they only ever grow at the end.
+ *   - Counts and strides are int64_t. Strides are in elements (doubles), not bytes.
+ *
+ * Conventions (see README and the models spec): the overlap δ ≥ 0 is the total approach of the two centres;
+ * a negative overlap is separation (force 0), not an error. The force is the repulsive normal force, ≥ 0.
+ * Effective radius R* (1/R* = 1/R1 + 1/R2; a sphere on a flat: R* = R1) and effective mass m* are per
+ * contact; the materials, and hence E* and the contact yield pressure p_y, belong to the law.
+ *
+ * Stable API: everything in this header is part of ABI version EPC_ABI_VERSION unless marked EXPERIMENTAL.
+ */
+#ifndef EPCONTACT_EPCONTACT_H
+#define EPCONTACT_EPCONTACT_H
+
+#include <stdint.h>
+
+#include "epcontact/epcontact_export.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---------------------------------------------------------------------------------------------------------
+ * Versions. EPC_VERSION_NUMBER = MAJOR*10000 + MINOR*100 + PATCH, the same encoding as epc_version().
+ * EPC_ABI_VERSION is the ABI major; it is the number in the shared library's soname (libepcontact.so.N).
+ * ------------------------------------------------------------------------------------------------------- */
+#define EPC_VERSION_MAJOR 0
+#define EPC_VERSION_MINOR 1
+#define EPC_VERSION_PATCH 0
+#define EPC_VERSION_NUMBER (EPC_VERSION_MAJOR * 10000 + EPC_VERSION_MINOR * 100 + EPC_VERSION_PATCH)
+#define EPC_ABI_VERSION 1
+
+EPC_API int32_t epc_version(void);            /* EPC_VERSION_NUMBER of the library actually loaded */
+EPC_API const char* epc_version_string(void); /* "MAJOR.MINOR.PATCH", static storage */
+EPC_API int32_t epc_abi_version(void);        /* EPC_ABI_VERSION of the library actually loaded */
+
+/* ---------------------------------------------------------------------------------------------------------
+ * Status codes: signed (Fortran has no unsigned), explicit values, never reused.
+ * ------------------------------------------------------------------------------------------------------- */
+#define EPC_OK 0
+#define EPC_ERR_NULL_POINTER (-1)     /* a required pointer argument is NULL */
+#define EPC_ERR_STRUCT_SIZE (-2)      /* struct_size does not match a size this library knows */
+#define EPC_ERR_INVALID_ARGUMENT (-3) /* NaN, Inf, or a value outside its documented range */
+#define EPC_ERR_UNKNOWN_LAW (-4)      /* law id or name not known to this library */
+#define EPC_ERR_OVERLAP_RANGE (-5)    /* overlap beyond the range the law accepts (see epc_law_scales) */
+#define EPC_ERR_INVALID_STATE (-6)    /* a per-contact state slot holds a value no update could produce */
+#define EPC_ERR_ABI_VERSION (-7)      /* the requested ABI version cannot be served */
+#define EPC_ERR_UNSUPPORTED (-8)      /* a combination (law, effects, second body) this library rejects */
+#define EPC_ERR_CAPACITY (-9)         /* a caller-provided buffer is too small */
+#define EPC_ERR_OUT_OF_MEMORY (-10)   /* allocation failed (only create functions allocate) */
+#define EPC_ERR_NO_CONVERGENCE (-11)  /* an iterative routine (impact integration) did not finish */
+#define EPC_ERR_INTERNAL (-99)        /* a bug: an unexpected condition was caught at the boundary */
+
+/* Name of a status code ("EPC_ERR_INVALID_ARGUMENT: ..."), static storage; never NULL. */
+EPC_API const char* epc_status_string(int32_t status);
+/* Detail message of the last failing call on this thread ("" if none yet); valid until the next failing call
+ * on the same thread. Thread-local: calls on other threads do not overwrite it. */
+EPC_API const char* epc_last_error(void);
+
+/* ---------------------------------------------------------------------------------------------------------
+ * Laws. Ids are stable and never reused; a library may not ship every id (epc_law_info tells).
+ * ------------------------------------------------------------------------------------------------------- */
+#define EPC_LAW_HERTZ 1    /* elastic Hertz (1882) */
+#define EPC_LAW_THORNTON 2 /* Thornton (1997): Hertz, linear plastic, Hertzian unloading on R_un */
+
+/* Second body of the pair. */
+#define EPC_BODY_SPHERE 1     /* a deformable sphere with material2 */
+#define EPC_BODY_RIGID_FLAT 2 /* a rigid flat (wall): E2 → ∞, R2 → ∞; material2 is ignored */
+
+/* Branch of the force–displacement law that produced the last force. */
+#define EPC_BRANCH_SEPARATED 0 /* no contact: overlap ≤ 0, or below the residual overlap after unloading */
+#define EPC_BRANCH_ELASTIC 1   /* elastic (Hertz) loading or unloading of a contact that has never yielded */
+#define EPC_BRANCH_PLASTIC 2   /* virgin elastic–plastic loading at a new maximum overlap */
+#define EPC_BRANCH_UNLOADING 3 /* below the previous maximum, on the elastic unloading curve. The law keeps no
+                                  direction, so unloading and re-loading both report this; a caller that knows
+                                  the direction (the CLI does) may call the increasing part "reloading". */
+
+typedef struct epc_material {
+    double youngs_modulus; /* E, Pa, finite > 0 */
+    double poisson_ratio;  /* ν, in [0, 0.5) */
+    double yield_stress;   /* σ_y, Pa, finite > 0 for laws that yield; elastic laws ignore it (but reject NaN/Inf) */
+} epc_material;
+
+#define EPC_MAX_LAW_PARAMETERS 8
+
+typedef struct epc_law_config {
+    int64_t struct_size;          /* sizeof(epc_law_config) */
+    int32_t law;                  /* EPC_LAW_* */
+    int32_t second_body;          /* EPC_BODY_SPHERE or EPC_BODY_RIGID_FLAT */
+    epc_material material1;       /* the first sphere */
+    epc_material material2;       /* the second sphere; ignored for EPC_BODY_RIGID_FLAT */
+    double yield_pressure_factor; /* A_y in p_y = A_y σ_y. 0 selects the project default A_y(ν) = 1.295 exp(0.736 ν)
+                                     (Jackson & Green 2005); otherwise finite, in (0, 10]. For two deformable
+                                     bodies p_y is the smaller of the two bodies' A_y σ_y (the softer yields). */
+    int32_t parameter_count;      /* how many of parameters[] are set; the rest take the law's defaults */
+    int32_t effects;              /* bit set of effects composed around the normal law; 0 = the bare normal law.
+                                     No effect bits are defined in this version: any other value fails
+                                     EPC_ERR_UNSUPPORTED. */
+    double parameters[EPC_MAX_LAW_PARAMETERS]; /* law-specific, see epc_law_parameter_name(); 0 for laws with none */
+} epc_law_config;
+
+/* Fills *config with defaults: struct_size set, law Hertz, rigid flat, both materials zero (must be set),
+ * project-default yield pressure, no extra parameters, no effects. */
+EPC_API int32_t epc_law_config_init(epc_law_config* config);
+
+typedef struct epc_law epc_law;         /* opaque, immutable after creation: share it freely across threads */
+typedef struct epc_contact epc_contact; /* opaque per-contact handle: one thread at a time per handle */
+
+/* Creates a law from a validated config. On failure *law is set to NULL. */
+EPC_API int32_t epc_law_create(const epc_law_config* config, epc_law** law);
+/* Destroys *law and sets *law = NULL. NULL-safe for law and *law; destroying twice through the same pointer is
+ * harmless. Contacts created from the law must be destroyed first. */
+EPC_API void epc_law_destroy(epc_law** law);
+/* The law id the law was created with. */
+EPC_API int32_t epc_law_id(const epc_law* law, int32_t* id);
+
+/* Doubles of per-contact state the law keeps (0 for Hertz, 2 for Thornton). An all-zero state is a fresh,
+ * never-touched contact for every law, so hosts may zero-fill new history. */
+EPC_API int32_t epc_law_state_size(const epc_law* law, int64_t* size);
+/* Name of state slot `slot` (e.g. "max_overlap_m"), static storage. */
+EPC_API int32_t epc_law_state_slot_name(const epc_law* law, int64_t slot, const char** name);
+
+/* Scales of the law for a contact of effective radius R* (they are what the laws are normalised by). */
+typedef struct epc_law_scales {
+    int64_t struct_size;      /* sizeof(epc_law_scales) */
+    double effective_modulus; /* E*, Pa: 1/E* = (1−ν1²)/E1 + (1−ν2²)/E2 (rigid flat: second term 0) */
+    double yield_pressure;    /* p_y = A_y σ_y, Pa (0 for laws without yield) */
+    double yield_overlap;     /* δ_y = R* (π p_y / (2E*))², Rathbone et al. (2015) Eq. 2 (0 without yield) */
+    double yield_force;       /* F_y = (4/3) E* √R* δ_y^{3/2} (0 without yield) */
+    double max_overlap;       /* the largest overlap the law accepts: beyond it updates fail EPC_ERR_OVERLAP_RANGE */
+} epc_law_scales;
+EPC_API int32_t epc_law_scales_get(const epc_law* law, double effective_radius, epc_law_scales* scales);
+
+/* Law catalogue, for listings: index runs from 0 to epc_law_count()-1. */
+typedef struct epc_law_info {
+    int64_t struct_size;    /* sizeof(epc_law_info) */
+    int32_t law;            /* EPC_LAW_* */
+    int32_t closed_form;    /* 1 = closed form per update, 0 = iterative */
+    int64_t state_size;     /* doubles per contact */
+    const char* name;       /* "thornton", static storage */
+    const char* source;     /* citation, static storage */
+} epc_law_info;
+EPC_API int32_t epc_law_count(void);
+EPC_API int32_t epc_law_info_get(int32_t index, epc_law_info* info);
+/* Law id from its name ("hertz", "thornton", ...). */
+EPC_API int32_t epc_law_from_name(const char* name, int32_t* law);
+/* Name of law-specific parameter k of law `law` (EPC_ERR_INVALID_ARGUMENT if k is past the law's count). */
+EPC_API int32_t epc_law_parameter_name(int32_t law, int32_t k, const char** name);
+
+/* Effective radius 1/R* = 1/R1 + 1/R2 of two spheres (both finite > 0). A sphere on a flat has R* = R1. */
+EPC_API int32_t epc_effective_radius(double radius1, double radius2, double* effective_radius);
+/* Effective mass m* = m1 m2 / (m1 + m2) (both finite > 0). A sphere on a fixed wall has m* = m1. */
+EPC_API int32_t epc_effective_mass(double mass1, double mass2, double* effective_mass);
+
+/* ---------------------------------------------------------------------------------------------------------
+ * Per-contact handle: owns its state. Thread rule: a handle may be used by one thread at a time; different
+ * handles (even of the same law) may be used concurrently.
+ * ------------------------------------------------------------------------------------------------------- */
+/* effective_mass is used only by laws with effects that need it (damping); otherwise pass 0 (finite ≥ 0). */
+EPC_API int32_t epc_contact_create(const epc_law* law, double effective_radius, double effective_mass,
+                                   epc_contact** contact);
+/* Destroys *contact and sets *contact = NULL; NULL-safe. */
+EPC_API void epc_contact_destroy(epc_contact** contact);
+/* Advances the contact to a new overlap (m). Writes the force (N); stiffness dF/dδ (N/m) and the current contact
+ * radius (m) only if the pointers are non-NULL. On failure nothing is written and the state is unchanged. */
+EPC_API int32_t epc_contact_update(epc_contact* contact, double overlap, double* force, double* stiffness,
+                                   double* contact_radius);
+/* Branch of the last successful update (EPC_BRANCH_SEPARATED before the first). */
+EPC_API int32_t epc_contact_branch(const epc_contact* contact, int32_t* branch);
+/* Back to a fresh contact (state zeroed). */
+EPC_API int32_t epc_contact_reset(epc_contact* contact);
+/* Copies the state out (capacity ≥ state size, else EPC_ERR_CAPACITY) / in (count == state size; validated). */
+EPC_API int32_t epc_contact_get_state(const epc_contact* contact, double* state, int64_t capacity);
+EPC_API int32_t epc_contact_set_state(epc_contact* contact, const double* state, int64_t count);
+
+/* ---------------------------------------------------------------------------------------------------------
+ * Batched evaluation of `count` contacts of one law over caller-owned arrays (structure of arrays).
+ * The library never allocates in this call. Element i of an array `x` with stride s is x[i*s];
+ * a stride of 0 broadcasts element 0 (inputs only). State slot k of contact i is
+ * state[k*state_slot_stride + i*state_contact_stride]: SoA hosts pass (slot_stride = count, contact_stride = 1),
+ * AoS hosts such as LAMMPS history pass (slot_stride = 1, contact_stride = state size).
+ * Aliasing: an output (force, stiffness, contact_radius) may be the very same array as `overlap` (same pointer,
+ * same stride: evaluation in place); no other arrays may overlap in memory.
+ * All inputs and the state are validated before anything is written: on failure nothing is written, the state
+ * is unchanged, and the message names the first offending contact index and value.
+ * Thread rule: concurrent calls on the same law are fine if their state and output arrays do not overlap.
+ * ------------------------------------------------------------------------------------------------------- */
+typedef struct epc_batch {
+    int64_t struct_size; /* sizeof(epc_batch) */
+    int64_t count;       /* number of contacts, ≥ 0 */
+    const double* overlap;
+    int64_t overlap_stride;
+    const double* effective_radius;
+    int64_t effective_radius_stride;
+    const double* effective_mass; /* only laws with effects that need it; may be NULL otherwise */
+    int64_t effective_mass_stride;
+    double* state; /* in/out; may be NULL only for laws with state size 0 */
+    int64_t state_slot_stride;
+    int64_t state_contact_stride;
+    double* force; /* out, required */
+    int64_t force_stride;
+    double* stiffness; /* out, NULL = skip */
+    int64_t stiffness_stride;
+    double* contact_radius; /* out, NULL = skip */
+    int64_t contact_radius_stride;
+    int32_t* branch; /* out, NULL = skip */
+    int64_t branch_stride;
+} epc_batch;
+
+/* Fills *batch with struct_size, count = 0, all pointers NULL, unit strides, SoA state strides unset (0). */
+EPC_API int32_t epc_batch_init(epc_batch* batch);
+EPC_API int32_t epc_batch_update(const epc_law* law, const epc_batch* batch);
+
+/* ---------------------------------------------------------------------------------------------------------
+ * A normal impact integrated with velocity Verlet (the same integrator the CLI and the bindings use).
+ * Two bodies approach at impact_velocity (m/s, > 0); the contact starts at overlap 0 and ends when the force is
+ * zero and the bodies separate. time_step = 0 chooses dt = t_H / 2000, with t_H the Hertz contact duration
+ * 2.868 (m*² / (R* E*² v))^{1/5} at the impact velocity; else give dt > 0. Fails EPC_ERR_NO_CONVERGENCE
+ * if the contact has not ended within 10^8 steps.
+ * ------------------------------------------------------------------------------------------------------- */
+typedef struct epc_impact_result {
+    int64_t struct_size;
+    double restitution;  /* rebound / impact normal relative velocity */
+    double max_overlap;  /* m */
+    double max_force;    /* N */
+    double contact_time; /* s */
+    double time_step;    /* s, the dt used */
+    int64_t steps;
+} epc_impact_result;
+EPC_API int32_t epc_normal_impact(const epc_law* law, double effective_radius, double effective_mass,
+                                  double impact_velocity, double time_step, epc_impact_result* result);
+
+/* ---------------------------------------------------------------------------------------------------------
+ * Function table for dlopen users: resolve the one symbol `epc_get_api`, ask for the ABI version you were
+ * compiled against, and call everything through the table. The table is append-only: entries are only ever
+ * added at the end, each group marked with the library version that added it, so a table of a newer library
+ * serves older callers. Asking for an ABI version the library cannot serve (≤ 0 or > epc_abi_version())
+ * returns EPC_ERR_ABI_VERSION and sets *table = NULL.
+ * ------------------------------------------------------------------------------------------------------- */
+typedef struct epc_api {
+    int64_t struct_size; /* sizeof the table as this library built it: entries past your sizeof are newer */
+    int32_t abi_version;
+    int32_t version;
+    /* since 0.1.0 */
+    int32_t (*version_number)(void);
+    const char* (*version_string)(void);
+    int32_t (*abi_version_number)(void);
+    const char* (*status_string)(int32_t);
+    const char* (*last_error)(void);
+    int32_t (*law_config_init)(epc_law_config*);
+    int32_t (*law_create)(const epc_law_config*, epc_law**);
+    void (*law_destroy)(epc_law**);
+    int32_t (*law_id)(const epc_law*, int32_t*);
+    int32_t (*law_state_size)(const epc_law*, int64_t*);
+    int32_t (*law_state_slot_name)(const epc_law*, int64_t, const char**);
+    int32_t (*law_scales_get)(const epc_law*, double, epc_law_scales*);
+    int32_t (*law_count)(void);
+    int32_t (*law_info_get)(int32_t, epc_law_info*);
+    int32_t (*law_from_name)(const char*, int32_t*);
+    int32_t (*law_parameter_name)(int32_t, int32_t, const char**);
+    int32_t (*effective_radius)(double, double, double*);
+    int32_t (*effective_mass)(double, double, double*);
+    int32_t (*contact_create)(const epc_law*, double, double, epc_contact**);
+    void (*contact_destroy)(epc_contact**);
+    int32_t (*contact_update)(epc_contact*, double, double*, double*, double*);
+    int32_t (*contact_branch)(const epc_contact*, int32_t*);
+    int32_t (*contact_reset)(epc_contact*);
+    int32_t (*contact_get_state)(const epc_contact*, double*, int64_t);
+    int32_t (*contact_set_state)(epc_contact*, const double*, int64_t);
+    int32_t (*batch_init)(epc_batch*);
+    int32_t (*batch_update)(const epc_law*, const epc_batch*);
+    int32_t (*normal_impact)(const epc_law*, double, double, double, double, epc_impact_result*);
+    /* new entries go here, below a comment naming the version that adds them */
+} epc_api;
+
+EPC_API int32_t epc_get_api(int32_t abi_version, const epc_api** table);
+
+#ifdef __cplusplus
+} /* extern "C" */
+#endif
+
+#endif /* EPCONTACT_EPCONTACT_H */

@@ -1,0 +1,185 @@
+// Law handles, the law catalogue and the pair helpers of the C ABI.
+#include <cstring>
+#include <new>
+#include <string>
+
+#include "boundary.hpp"
+#include "epcontact/core/laws.hpp"
+#include "epcontact/epcontact.h"
+#include "handles.hpp"
+
+using namespace epcontact;
+using epcontact::capi::guarded;
+using epcontact::capi::require_pointer;
+using epcontact::capi::require_struct_size;
+
+namespace {
+
+Material to_material(const epc_material& m) { return Material{m.youngs_modulus, m.poisson_ratio, m.yield_stress}; }
+
+LawSetup to_setup(const epc_law_config& c) {
+    LawSetup s;
+    s.law = static_cast<LawId>(c.law);
+    s.second_body = static_cast<SecondBody>(c.second_body);
+    s.material1 = to_material(c.material1);
+    s.material2 = to_material(c.material2);
+    s.yield_pressure_factor = c.yield_pressure_factor;
+    s.parameter_count = c.parameter_count;
+    for (int k = 0; k < max_law_parameters; ++k) s.parameters[k] = c.parameters[k];
+    s.effects = c.effects;
+    return s;
+}
+
+}  // namespace
+
+extern "C" {
+
+int32_t epc_law_config_init(epc_law_config* config) {
+    return guarded([&] {
+        require_pointer(config, "config");
+        std::memset(config, 0, sizeof *config);
+        config->struct_size = sizeof *config;
+        config->law = EPC_LAW_HERTZ;
+        config->second_body = EPC_BODY_RIGID_FLAT;
+    });
+}
+
+int32_t epc_law_create(const epc_law_config* config, epc_law** law) {
+    if (law) *law = nullptr;
+    return guarded([&] {
+        require_pointer(law, "law");
+        require_pointer(config, "config");
+        require_struct_size(config->struct_size, sizeof(epc_law_config), "epc_law_config");
+        auto handle = new epc_law{make_law(to_setup(*config))};
+        *law = handle;
+    });
+}
+
+void epc_law_destroy(epc_law** law) {
+    if (!law) return;
+    delete *law;
+    *law = nullptr;
+}
+
+int32_t epc_law_id(const epc_law* law, int32_t* id) {
+    return guarded([&] {
+        require_pointer(law, "law");
+        require_pointer(id, "id");
+        *id = static_cast<int32_t>(law->law.id);
+    });
+}
+
+int32_t epc_law_state_size(const epc_law* law, int64_t* size) {
+    return guarded([&] {
+        require_pointer(law, "law");
+        require_pointer(size, "size");
+        *size = visit_law(law->law, [](auto tag, const auto&) { return static_cast<int64_t>(decltype(tag)::state_size); });
+    });
+}
+
+int32_t epc_law_state_slot_name(const epc_law* law, int64_t slot, const char** name) {
+    return guarded([&] {
+        require_pointer(law, "law");
+        require_pointer(name, "name");
+        const char* found = visit_law(law->law, [&](auto tag, const auto&) -> const char* {
+            using Law = decltype(tag);
+            if (slot < 0 || slot >= Law::state_size)
+                fail(Status::invalid_argument, "slot = " + std::to_string(slot) + ": law " + Law::name + " has " +
+                                                   std::to_string(Law::state_size) + " state slots");
+            if constexpr (Law::state_size > 0) return Law::slot_names[slot];
+            return nullptr;
+        });
+        *name = found;
+    });
+}
+
+int32_t epc_law_scales_get(const epc_law* law, double effective_radius, epc_law_scales* scales) {
+    return guarded([&] {
+        require_pointer(law, "law");
+        require_pointer(scales, "scales");
+        require_struct_size(scales->struct_size, sizeof(epc_law_scales), "epc_law_scales");
+        require_positive("effective_radius", effective_radius);
+        epc_law_scales out{};
+        out.struct_size = sizeof out;
+        visit_law(law->law, [&](auto, const auto& p) {
+            out.effective_modulus = p.pair.effective_modulus;
+            out.yield_pressure = p.pair.yield_pressure;
+        });
+        if (out.yield_pressure > 0.0) {
+            out.yield_overlap = effective_radius * yield_overlap_per_radius(out.effective_modulus, out.yield_pressure);
+            out.yield_force = hertz_response(out.effective_modulus, effective_radius, out.yield_overlap, Branch::elastic).force;
+        }
+        out.max_overlap = law->law.max_overlap_ratio * effective_radius;
+        *scales = out;
+    });
+}
+
+int32_t epc_law_count(void) { return AllLaws::size; }
+
+int32_t epc_law_info_get(int32_t index, epc_law_info* info) {
+    return guarded([&] {
+        require_pointer(info, "info");
+        require_struct_size(info->struct_size, sizeof(epc_law_info), "epc_law_info");
+        if (index < 0 || index >= AllLaws::size)
+            fail(Status::invalid_argument,
+                 "index = " + std::to_string(index) + ": must be in [0, " + std::to_string(AllLaws::size) + ")");
+        for_each_law([&](int i, auto tag) {
+            using Law = decltype(tag);
+            if (i != index) return;
+            info->law = static_cast<int32_t>(law_id<Law>());
+            info->closed_form = Law::closed_form ? 1 : 0;
+            info->state_size = Law::state_size;
+            info->name = Law::name;
+            info->source = Law::source;
+        });
+    });
+}
+
+int32_t epc_law_from_name(const char* name, int32_t* law) {
+    return guarded([&] {
+        require_pointer(name, "name");
+        require_pointer(law, "law");
+        int32_t found = 0;
+        for_each_law([&](int, auto tag) {
+            using Law = decltype(tag);
+            if (std::strcmp(name, Law::name) == 0) found = static_cast<int32_t>(law_id<Law>());
+        });
+        if (!found) fail(Status::unknown_law, std::string("law name \"") + name + "\" is not known (see `epcontact laws`)");
+        *law = found;
+    });
+}
+
+int32_t epc_law_parameter_name(int32_t law, int32_t k, const char** name) {
+    return guarded([&] {
+        require_pointer(name, "name");
+        const char* found = with_law(static_cast<LawId>(law), [&](auto tag) -> const char* {
+            using Law = decltype(tag);
+            if (k < 0 || k >= static_cast<int32_t>(Law::parameter_names.size()))
+                fail(Status::invalid_argument, "k = " + std::to_string(k) + ": law " + Law::name + " has " +
+                                                   std::to_string(Law::parameter_names.size()) + " parameters");
+            if constexpr (Law::parameter_names.size() > 0) return Law::parameter_names[k];
+            return nullptr;
+        });
+        *name = found;
+    });
+}
+
+int32_t epc_effective_radius(double radius1, double radius2, double* effective) {
+    return guarded([&] {
+        require_pointer(effective, "effective_radius");
+        require_positive("radius1", radius1);
+        require_positive("radius2", radius2);
+        *effective = effective_radius(radius1, radius2);
+    });
+}
+
+int32_t epc_effective_mass(double mass1, double mass2, double* effective) {
+    return guarded([&] {
+        require_pointer(effective, "effective_mass");
+        require_positive("mass1", mass1);
+        require_positive("mass2", mass2);
+        *effective = effective_mass(mass1, mass2);
+    });
+}
+
+}  // extern "C"

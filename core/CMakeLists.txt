@@ -1,0 +1,12 @@
+# The C++ laws, their state and the batched kernels. Compiled once, into both libraries.
+add_library(epcontact_core OBJECT
+  src/error.cpp
+  src/law_setup.cpp
+  src/laws.cpp
+  src/batch.cpp
+  src/impact.cpp
+)
+target_include_directories(epcontact_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(epcontact_core PUBLIC Eigen3::Eigen)
+target_compile_options(epcontact_core PRIVATE -Wall -Wextra -Wpedantic)

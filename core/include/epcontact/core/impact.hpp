@@ -1,0 +1,29 @@
+// A normal impact of two bodies integrated with velocity Verlet: the reference DEM driver behind the CLI's
+// `restitution`, the bindings and the tests.
+#pragma once
+
+#include <cstdint>
+
+#include "epcontact/core/laws.hpp"
+
+namespace epcontact {
+
+struct ImpactResult {
+    double restitution = 0.0;
+    double max_overlap = 0.0;
+    double max_force = 0.0;
+    double contact_time = 0.0;
+    double time_step = 0.0;
+    std::int64_t steps = 0;
+};
+
+// Hertz contact duration t_H = 2.94 δ_max / v with δ_max = (15 m* v² / (16 E* √R*))^{2/5} (Johnson 1985, Sect. 11.4),
+// i.e. t_H = 2.868 (m*² / (R* E*² v))^{1/5}. The automatic time step is t_H / 2000.
+double hertz_contact_time(double effective_modulus, double effective_radius, double effective_mass,
+                          double impact_velocity);
+
+// time_step = 0: automatic. Throws Error on invalid input or if the contact does not end within max_steps.
+ImpactResult normal_impact(const AnyLaw& law, double effective_radius, double effective_mass,
+                           double impact_velocity, double time_step, std::int64_t max_steps = 100000000);
+
+}  // namespace epcontact

@@ -1,0 +1,40 @@
+// The validated C++ view of a law's configuration (the C ABI's epc_law_config), and the pair properties every
+// law derives from it: E* and the contact yield pressure p_y.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "epcontact/core/material.hpp"
+
+namespace epcontact {
+
+// Stable law ids: the C ABI's EPC_LAW_* numbers.
+enum class LawId : std::int32_t { hertz = 1, thornton = 2 };
+
+constexpr int max_law_parameters = 8;
+
+struct LawSetup {
+    LawId law = LawId::hertz;
+    SecondBody second_body = SecondBody::rigid_flat;
+    Material material1;
+    Material material2;
+    double yield_pressure_factor = 0.0; // A_y override; 0 = default_yield_pressure_factor(ν)
+    int parameter_count = 0;
+    std::array<double, max_law_parameters> parameters{};
+    std::int32_t effects = 0;
+};
+
+struct PairProperties {
+    double effective_modulus = 0.0; // E*, Pa
+    double yield_pressure = 0.0;    // p_y, Pa (0 for a law that does not yield)
+};
+
+// Checks the materials and the override (throws Error naming the field and value). `yields` says whether the law
+// needs σ_y > 0; elastic laws only need it finite.
+void validate_setup(const LawSetup& setup, bool yields);
+
+// E* from both bodies; p_y = A_y σ_y of the body that yields first (the smaller A_y σ_y of the deformable ones).
+PairProperties pair_properties(const LawSetup& setup, bool yields);
+
+}  // namespace epcontact

@@ -1,0 +1,60 @@
+#include "epcontact/core/impact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "epcontact/core/batch.hpp"
+#include "epcontact/core/error.hpp"
+
+namespace epcontact {
+
+double hertz_contact_time(double effective_modulus, double effective_radius, double effective_mass,
+                          double impact_velocity) {
+    return 2.868 * std::pow(effective_mass * effective_mass /
+                                (effective_radius * effective_modulus * effective_modulus * impact_velocity),
+                            0.2);
+}
+
+ImpactResult normal_impact(const AnyLaw& law, double effective_radius, double effective_mass,
+                           double impact_velocity, double time_step, std::int64_t max_steps) {
+    require_positive("effective_radius", effective_radius);
+    require_positive("effective_mass", effective_mass);
+    require_positive("impact_velocity", impact_velocity);
+    if (time_step != 0.0) require_positive("time_step", time_step);
+
+    return visit_law(law, [&](auto tag, const auto& p) {
+        using Law = decltype(tag);
+        ImpactResult result;
+        result.time_step = time_step > 0.0 ? time_step
+                                           : hertz_contact_time(p.pair.effective_modulus, effective_radius,
+                                                                effective_mass, impact_velocity) /
+                                                 2000.0;
+        const double dt = result.time_step;
+        typename Law::State state{};
+        // δ is the overlap, u = dδ/dt the approach velocity; m* d²δ/dt² = −F(δ).
+        double overlap = 0.0, velocity = impact_velocity, force = 0.0;
+        bool touched = false;
+        for (std::int64_t step = 1; step <= max_steps; ++step) {
+            const double half = velocity - 0.5 * dt * force / effective_mass;
+            overlap += dt * half;
+            check_contact_inputs(law, overlap, effective_radius, 0);
+            force = Law::update(p, effective_radius, overlap, state).force;
+            velocity = half - 0.5 * dt * force / effective_mass;
+            touched = touched || force > 0.0;
+            result.max_overlap = std::max(result.max_overlap, overlap);
+            result.max_force = std::max(result.max_force, force);
+            // The contact is over once the force is gone while the bodies move apart.
+            if (touched && force == 0.0 && velocity < 0.0) {
+                result.steps = step;
+                result.contact_time = step * dt;
+                result.restitution = -velocity / impact_velocity;
+                return result;
+            }
+        }
+        fail(Status::no_convergence, "the impact at " + format_value(impact_velocity) + " m/s had not ended after " +
+                                         std::to_string(max_steps) + " steps of " + format_value(dt) + " s");
+    });
+}
+
+}  // namespace epcontact

@@ -1,0 +1,66 @@
+#include "epcontact/core/law_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "epcontact/core/error.hpp"
+
+namespace epcontact {
+
+namespace {
+
+void validate_material(const std::string& prefix, const Material& m, bool yields) {
+    require_positive(prefix + ".youngs_modulus", m.youngs_modulus);
+    // ν = 0.5 (incompressible) makes several fitted relations singular; the spec's range is [0, 0.5).
+    if (!(std::isfinite(m.poisson_ratio) && m.poisson_ratio >= 0.0 && m.poisson_ratio < 0.5))
+        fail(Status::invalid_argument,
+             prefix + ".poisson_ratio = " + format_value(m.poisson_ratio) + ": must be in [0, 0.5)");
+    if (yields)
+        require_positive(prefix + ".yield_stress", m.yield_stress);
+    else
+        require_non_negative(prefix + ".yield_stress", m.yield_stress);
+}
+
+}  // namespace
+
+void validate_setup(const LawSetup& setup, bool yields) {
+    if (setup.second_body != SecondBody::sphere && setup.second_body != SecondBody::rigid_flat)
+        fail(Status::invalid_argument, "second_body = " + std::to_string(static_cast<int>(setup.second_body)) +
+                                           ": must be EPC_BODY_SPHERE (1) or EPC_BODY_RIGID_FLAT (2)");
+    validate_material("material1", setup.material1, yields);
+    if (setup.second_body == SecondBody::sphere) validate_material("material2", setup.material2, yields);
+    const double a = setup.yield_pressure_factor;
+    if (!(std::isfinite(a) && a >= 0.0 && a <= 10.0))
+        fail(Status::invalid_argument,
+             "yield_pressure_factor = " + format_value(a) + ": must be 0 (project default) or in (0, 10]");
+    if (setup.parameter_count < 0 || setup.parameter_count > max_law_parameters)
+        fail(Status::invalid_argument, "parameter_count = " + std::to_string(setup.parameter_count) +
+                                           ": must be in [0, " + std::to_string(max_law_parameters) + "]");
+    for (int k = 0; k < setup.parameter_count; ++k)
+        require_finite("parameters[" + std::to_string(k) + "]", setup.parameters[k]);
+    if (setup.effects != 0)
+        fail(Status::unsupported,
+             "effects = " + std::to_string(setup.effects) + ": no effects are available in this version (use 0)");
+}
+
+PairProperties pair_properties(const LawSetup& setup, bool yields) {
+    validate_setup(setup, yields);
+    PairProperties pair;
+    pair.effective_modulus = effective_modulus(setup.material1, setup.second_body, setup.material2);
+    if (!yields) return pair;
+    auto contact_yield_pressure = [&](const Material& m) {
+        const double factor =
+            setup.yield_pressure_factor > 0.0 ? setup.yield_pressure_factor : default_yield_pressure_factor(m.poisson_ratio);
+        return factor * m.yield_stress;
+    };
+    pair.yield_pressure = contact_yield_pressure(setup.material1);
+    if (setup.second_body == SecondBody::sphere)
+        pair.yield_pressure = std::min(pair.yield_pressure, contact_yield_pressure(setup.material2));
+    // A yield pressure so high that δ_y exceeds the law's range would make the law Hertz in all but name; it is
+    // allowed (the law stays correct), but E*/p_y must be a finite positive number.
+    require_positive("effective_modulus / yield_pressure", pair.effective_modulus / pair.yield_pressure);
+    return pair;
+}
+
+}  // namespace epcontact
