@@ -8,7 +8,7 @@ foreach(target epcontact epcontact_static)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
-  target_link_libraries(${target} PRIVATE Eigen3::Eigen)
+  target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
 endforeach()
 set_target_properties(epcontact PROPERTIES
@@ -49,5 +49,6 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/epcontactConfigVers
   COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/epcontactConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/epcontactConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/epcontact)
+file(RELATIVE_PATH EPC_PC_PREFIX_FROM_PCFILEDIR /root/${CMAKE_INSTALL_LIBDIR}/pkgconfig /root)
 configure_file(epcontact.pc.in ${CMAKE_CURRENT_BINARY_DIR}/epcontact.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/epcontact.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The main job (README "Set-up"): installs what it needs, builds epcontact, and prints force–overlap curves and
+# restitution tables for a steel-like and a microcrystalline-cellulose-like material (plots once Python is built).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash .ci/install-deps.sh >/dev/null
+build=${EPC_BUILD_DIR:-build}
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$build" -j"$(nproc)" --target epcontact_cli >/dev/null
+cli="$build/capi/epcontact"
+out=${EPC_DEMO_OUT:-demo-output}
+mkdir -p "$out"
+
+# Representative values, not a calibrated material: a hardened steel and a microcrystalline-cellulose-like
+# excipient (E ~ 8 GPa and E/sigma_y ~ 130 are typical magnitudes for MCC compacts/particles).
+steel=(--youngs-modulus 210e9 --poisson-ratio 0.3 --yield-stress 1.0e9 --radius 5e-3)
+mcc=(--youngs-modulus 8e9 --poisson-ratio 0.3 --yield-stress 60e6 --radius 50e-6)
+steel_density=7850
+mcc_density=1500
+
+"$cli" laws
+for material in steel mcc; do
+  declare -n flags=$material
+  density_var=${material}_density
+  for law in $("$cli" laws | tail -n +2 | cut -d, -f1); do
+    [ "$law" = hertz ] && continue
+    "$cli" curve --law "$law" "${flags[@]}" --path "0,50dy,0,75dy" --points-per-segment 100 \
+      > "$out/curve_${material}_${law}.csv"
+    "$cli" restitution --law "$law" "${flags[@]}" --density "${!density_var}" \
+      --velocities "0.001,0.01,0.1,1,10" > "$out/restitution_${material}_${law}.csv"
+    echo
+    echo "== $material, law $law: sphere on a rigid flat =="
+    echo "force-overlap path 0 -> 50 dy -> 0 -> 75 dy (every 50th point of $out/curve_${material}_${law}.csv):"
+    awk -F, 'NR == 1 || (NR - 2) % 50 == 0' "$out/curve_${material}_${law}.csv" | column -t -s,
+    echo "restitution:"
+    column -t -s, "$out/restitution_${material}_${law}.csv"
+  done
+done
+if [ -x "$build/venv/bin/python" ] && "$build/venv/bin/python" -c "import epcontact" 2>/dev/null; then
+  "$build/venv/bin/python" -m epcontact.demo "$out" || true
+fi
+echo
+echo "CSV files written to $out/"

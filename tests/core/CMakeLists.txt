@@ -1,0 +1,12 @@
+# Physics and C ABI behaviour of the laws, through the public C header (what every host sees).
+add_executable(epc_core_tests
+  reference.cpp
+  test_hertz.cpp
+  test_thornton.cpp
+  test_impact.cpp
+  test_batch.cpp
+  test_bad_input.cpp
+)
+target_link_libraries(epc_core_tests PRIVATE epcontact GTest::gtest_main)
+target_compile_options(epc_core_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(epc_core_tests PROPERTIES LABELS "core;capi" DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,208 @@
+// Bad input: the specific status, a message naming the parameter and its value, and nothing changed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "reference.hpp"
+
+namespace {
+
+const double not_a_number = std::numeric_limits<double>::quiet_NaN();
+const double infinite = std::numeric_limits<double>::infinity();
+
+void expect_error(int32_t status, int32_t expected, const std::vector<std::string>& words) {
+    EXPECT_EQ(status, expected) << epc_last_error();
+    const std::string message = epc_last_error();
+    for (const auto& w : words) EXPECT_NE(message.find(w), std::string::npos) << "'" << w << "' not in: " << message;
+}
+
+struct ConfigCase {
+    const char* what;
+    std::function<void(epc_law_config&)> edit;
+    int32_t status;
+    std::vector<std::string> words;
+};
+
+}  // namespace
+
+TEST(BadInput, LawConfigIsRejectedWithNameAndValue) {
+    const std::vector<ConfigCase> cases = {
+        {"NaN modulus", [](epc_law_config& c) { c.material1.youngs_modulus = not_a_number; }, EPC_ERR_INVALID_ARGUMENT, {"material1.youngs_modulus", "nan"}},
+        {"Inf modulus", [](epc_law_config& c) { c.material1.youngs_modulus = infinite; }, EPC_ERR_INVALID_ARGUMENT, {"material1.youngs_modulus", "inf"}},
+        {"zero modulus", [](epc_law_config& c) { c.material1.youngs_modulus = 0; }, EPC_ERR_INVALID_ARGUMENT, {"material1.youngs_modulus", "= 0"}},
+        {"negative modulus", [](epc_law_config& c) { c.material1.youngs_modulus = -1e9; }, EPC_ERR_INVALID_ARGUMENT, {"youngs_modulus", "-1000000000"}},
+        {"nu = 0.5", [](epc_law_config& c) { c.material1.poisson_ratio = 0.5; }, EPC_ERR_INVALID_ARGUMENT, {"material1.poisson_ratio", "0.5"}},
+        {"nu < 0", [](epc_law_config& c) { c.material1.poisson_ratio = -0.1; }, EPC_ERR_INVALID_ARGUMENT, {"poisson_ratio", "-0.1"}},
+        {"nu NaN", [](epc_law_config& c) { c.material1.poisson_ratio = not_a_number; }, EPC_ERR_INVALID_ARGUMENT, {"poisson_ratio", "nan"}},
+        {"zero yield", [](epc_law_config& c) { c.material1.yield_stress = 0; }, EPC_ERR_INVALID_ARGUMENT, {"material1.yield_stress", "0"}},
+        {"negative yield", [](epc_law_config& c) { c.material1.yield_stress = -5; }, EPC_ERR_INVALID_ARGUMENT, {"yield_stress", "-5"}},
+        {"sphere 2 NaN", [](epc_law_config& c) { c.second_body = EPC_BODY_SPHERE; c.material2 = c.material1; c.material2.youngs_modulus = not_a_number; }, EPC_ERR_INVALID_ARGUMENT, {"material2.youngs_modulus"}},
+        {"second body", [](epc_law_config& c) { c.second_body = 7; }, EPC_ERR_INVALID_ARGUMENT, {"second_body", "7"}},
+        {"unknown law", [](epc_law_config& c) { c.law = 999; }, EPC_ERR_UNKNOWN_LAW, {"999"}},
+        {"struct size", [](epc_law_config& c) { c.struct_size = 8; }, EPC_ERR_STRUCT_SIZE, {"struct_size", "8"}},
+        {"yield factor", [](epc_law_config& c) { c.yield_pressure_factor = -1; }, EPC_ERR_INVALID_ARGUMENT, {"yield_pressure_factor", "-1"}},
+        {"parameter count", [](epc_law_config& c) { c.parameter_count = 9; }, EPC_ERR_INVALID_ARGUMENT, {"parameter_count", "9"}},
+        {"parameters for thornton", [](epc_law_config& c) { c.parameter_count = 1; }, EPC_ERR_INVALID_ARGUMENT, {"parameter_count", "thornton"}},
+        {"effects", [](epc_law_config& c) { c.effects = 1; }, EPC_ERR_UNSUPPORTED, {"effects", "1"}},
+    };
+    for (const auto& k : cases) {
+        epc_law_config c = ref::config(EPC_LAW_THORNTON, ref::steel_on_flat());
+        k.edit(c);
+        epc_law* law = reinterpret_cast<epc_law*>(0x1);
+        expect_error(epc_law_create(&c, &law), k.status, k.words);
+        EXPECT_EQ(law, nullptr) << k.what;
+    }
+}
+
+TEST(BadInput, HertzIgnoresYieldStressButNotNaN) {
+    epc_law_config c = ref::config(EPC_LAW_HERTZ, ref::steel_on_flat());
+    c.material1.yield_stress = 0;
+    epc_law* law = nullptr;
+    EXPECT_EQ(epc_law_create(&c, &law), EPC_OK);
+    epc_law_destroy(&law);
+    c.material1.yield_stress = not_a_number;
+    expect_error(epc_law_create(&c, &law), EPC_ERR_INVALID_ARGUMENT, {"yield_stress", "nan"});
+}
+
+TEST(BadInput, NullPointersAndDoubleDestroyAreHarmless) {
+    epc_law* law = nullptr;
+    expect_error(epc_law_create(nullptr, &law), EPC_ERR_NULL_POINTER, {"config"});
+    epc_law_config c = ref::config(EPC_LAW_THORNTON, ref::steel_on_flat());
+    expect_error(epc_law_create(&c, nullptr), EPC_ERR_NULL_POINTER, {"law"});
+    ASSERT_EQ(epc_law_create(&c, &law), EPC_OK);
+    epc_law_destroy(&law);
+    EXPECT_EQ(law, nullptr);
+    epc_law_destroy(&law);
+    epc_law_destroy(nullptr);
+    epc_contact_destroy(nullptr);
+    const epc_api* table = reinterpret_cast<const epc_api*>(0x1);
+    expect_error(epc_get_api(0, &table), EPC_ERR_ABI_VERSION, {"abi_version", "0"});
+    EXPECT_EQ(table, nullptr);
+    expect_error(epc_get_api(EPC_ABI_VERSION + 1, &table), EPC_ERR_ABI_VERSION, {"abi_version"});
+    EXPECT_EQ(table, nullptr);
+    EXPECT_STRNE(epc_status_string(-12345), "");
+}
+
+struct ThorntonContact : ::testing::Test {
+    ref::LawPtr law = ref::make_law(EPC_LAW_THORNTON, ref::steel_on_flat());
+    double R = 1e-3;
+    ref::ContactPtr contact = ref::make_contact(law.get(), R);
+    std::vector<double> state() {
+        std::vector<double> s(2);
+        EXPECT_EQ(epc_contact_get_state(contact.get(), s.data(), 2), EPC_OK);
+        return s;
+    }
+};
+
+TEST_F(ThorntonContact, RejectedUpdatesLeaveStateAndOutputsUntouched) {
+    epc_law_scales sc{};
+    sc.struct_size = sizeof sc;
+    ASSERT_EQ(epc_law_scales_get(law.get(), R, &sc), EPC_OK);
+    ref::force_at(contact.get(), 10 * sc.yield_overlap);
+    ref::force_at(contact.get(), 5 * sc.yield_overlap);
+    const auto before = state();
+    const struct { double overlap; int32_t status; const char* word; } cases[] = {
+        {not_a_number, EPC_ERR_INVALID_ARGUMENT, "nan"},
+        {infinite, EPC_ERR_INVALID_ARGUMENT, "inf"},
+        {-infinite, EPC_ERR_INVALID_ARGUMENT, "-inf"},
+        {1.5 * R, EPC_ERR_OVERLAP_RANGE, "exceeds"},
+    };
+    for (const auto& k : cases) {
+        double f = 123.0, stiff = 456.0;
+        expect_error(epc_contact_update(contact.get(), k.overlap, &f, &stiff, nullptr), k.status, {"overlap", k.word});
+        EXPECT_EQ(f, 123.0);
+        EXPECT_EQ(stiff, 456.0);
+        EXPECT_EQ(state(), before);
+    }
+    expect_error(epc_contact_update(contact.get(), 1e-7, nullptr, nullptr, nullptr), EPC_ERR_NULL_POINTER, {"force"});
+    EXPECT_EQ(state(), before);
+    EXPECT_EQ(sc.max_overlap, R);  // the range the law accepts, as documented
+}
+
+TEST_F(ThorntonContact, ImpossibleStatesAreRejected) {
+    const auto before = state();
+    const std::vector<std::vector<double>> bad = {{not_a_number, 1.0}, {1e-6, -1.0}, {1e-6, 0.0}, {0.0, 3.0}, {infinite, 1.0}, {-1e-9, 0}};
+    for (const auto& s : bad) {
+        expect_error(epc_contact_set_state(contact.get(), s.data(), 2), EPC_ERR_INVALID_STATE, {"max_overlap_m"});
+        EXPECT_EQ(state(), before);
+    }
+    expect_error(epc_contact_set_state(contact.get(), before.data(), 3), EPC_ERR_CAPACITY, {"count", "3"});
+    double small[1];
+    expect_error(epc_contact_get_state(contact.get(), small, 1), EPC_ERR_CAPACITY, {"capacity", "1"});
+}
+
+TEST(BadInput, ContactCreation) {
+    auto law = ref::make_law(EPC_LAW_THORNTON, ref::steel_on_flat());
+    epc_contact* c = nullptr;
+    expect_error(epc_contact_create(law.get(), 0.0, 0.0, &c), EPC_ERR_INVALID_ARGUMENT, {"effective_radius", "0"});
+    expect_error(epc_contact_create(law.get(), not_a_number, 0.0, &c), EPC_ERR_INVALID_ARGUMENT, {"effective_radius", "nan"});
+    expect_error(epc_contact_create(law.get(), 1e-3, -1.0, &c), EPC_ERR_INVALID_ARGUMENT, {"effective_mass", "-1"});
+    expect_error(epc_contact_create(nullptr, 1e-3, 0.0, &c), EPC_ERR_NULL_POINTER, {"law"});
+    EXPECT_EQ(c, nullptr);
+    double r;
+    expect_error(epc_effective_radius(1e-3, -2.0, &r), EPC_ERR_INVALID_ARGUMENT, {"radius2", "-2"});
+    expect_error(epc_effective_mass(not_a_number, 1.0, &r), EPC_ERR_INVALID_ARGUMENT, {"mass1", "nan"});
+}
+
+TEST(BadInput, BatchValidatesEverythingBeforeWritingAnything) {
+    auto law = ref::make_law(EPC_LAW_THORNTON, ref::steel_on_flat());
+    const int64_t n = 5;
+    std::vector<double> overlap = {1e-6, 2e-6, 3e-6, 4e-6, 5e-6}, radius(n, 1e-3), force(n, -7.0);
+    std::vector<double> state(2 * n, 0.0);
+    epc_batch b;
+    epc_batch_init(&b);
+    b.count = n;
+    b.overlap = overlap.data();
+    b.effective_radius = radius.data();
+    b.state = state.data();
+    b.state_slot_stride = n;
+    b.state_contact_stride = 1;
+    b.force = force.data();
+    ASSERT_EQ(epc_batch_update(law.get(), &b), EPC_OK);
+    const auto good_state = state;
+    std::fill(force.begin(), force.end(), -7.0);
+    overlap[3] = not_a_number;
+    for (auto& d : overlap) d = std::isnan(d) ? d : d * 0.9;  // an unloading step, rejected as a whole
+    expect_error(epc_batch_update(law.get(), &b), EPC_ERR_INVALID_ARGUMENT, {"overlap[3]", "nan"});
+    EXPECT_EQ(state, good_state);
+    for (double f : force) EXPECT_EQ(f, -7.0);
+    overlap[3] = 4e-6;
+    radius[2] = -1;
+    expect_error(epc_batch_update(law.get(), &b), EPC_ERR_INVALID_ARGUMENT, {"effective_radius[2]", "-1"});
+    radius[2] = 1e-3;
+    state[n + 1] = -1.0;  // contact 1's max_force
+    expect_error(epc_batch_update(law.get(), &b), EPC_ERR_INVALID_STATE, {"contact 1"});
+    state = good_state;
+    b.state = nullptr;
+    expect_error(epc_batch_update(law.get(), &b), EPC_ERR_NULL_POINTER, {"state"});
+    b.state = state.data();
+    b.state_slot_stride = 1;
+    b.state_contact_stride = 1;
+    expect_error(epc_batch_update(law.get(), &b), EPC_ERR_INVALID_ARGUMENT, {"state strides"});
+    b.state_slot_stride = n;
+    b.force_stride = 0;
+    expect_error(epc_batch_update(law.get(), &b), EPC_ERR_INVALID_ARGUMENT, {"force_stride", "0"});
+    b.force_stride = 1;
+    b.count = -1;
+    expect_error(epc_batch_update(law.get(), &b), EPC_ERR_INVALID_ARGUMENT, {"count", "-1"});
+    b.count = n;
+    b.struct_size = 16;
+    expect_error(epc_batch_update(law.get(), &b), EPC_ERR_STRUCT_SIZE, {"epc_batch", "16"});
+    EXPECT_EQ(state, good_state);
+    for (double f : force) EXPECT_EQ(f, -7.0);
+}
+
+TEST(BadInput, ImpactArguments) {
+    auto law = ref::make_law(EPC_LAW_THORNTON, ref::steel_on_flat());
+    epc_impact_result r{};
+    r.struct_size = sizeof r;
+    expect_error(epc_normal_impact(law.get(), 1e-3, 1e-3, 0.0, 0.0, &r), EPC_ERR_INVALID_ARGUMENT, {"impact_velocity", "0"});
+    expect_error(epc_normal_impact(law.get(), 1e-3, not_a_number, 1.0, 0.0, &r), EPC_ERR_INVALID_ARGUMENT, {"effective_mass", "nan"});
+    expect_error(epc_normal_impact(law.get(), 1e-3, 1e-3, 1.0, -1.0, &r), EPC_ERR_INVALID_ARGUMENT, {"time_step", "-1"});
+    r.struct_size = 3;
+    expect_error(epc_normal_impact(law.get(), 1e-3, 1e-3, 1.0, 0.0, &r), EPC_ERR_STRUCT_SIZE, {"epc_impact_result"});
+}
