@@ -37,6 +37,9 @@ const epc_api api_table = {
     epc_batch_init,
     epc_batch_update,
     epc_normal_impact,
+    epc_law_state_slot_swap_sign,
+    epc_law_effects,
+    epc_contact_update_effects,
 };
 
 }  // namespace

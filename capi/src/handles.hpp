@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 
+#include "epcontact/core/composite.hpp"
 #include "epcontact/core/laws.hpp"
 #include "epcontact/core/response.hpp"
 
@@ -14,7 +15,9 @@ template <class... Laws>
 constexpr int max_state_size_of(LawList<Laws...>) {
     return std::max({0, Laws::state_size...});
 }
-constexpr int max_state_size = max_state_size_of(AllLaws{});
+// The largest state: the largest law's slots plus every effect's.
+constexpr int max_state_size = max_state_size_of(AllLaws{}) + TangentialSpring::state_size +
+                               RollingResistance<rolling_epsd>::state_size;
 
 }  // namespace epcontact::capi
 

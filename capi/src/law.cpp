@@ -26,8 +26,24 @@ LawSetup to_setup(const epc_law_config& c) {
     s.yield_pressure_factor = c.yield_pressure_factor;
     s.parameter_count = c.parameter_count;
     for (int k = 0; k < max_law_parameters; ++k) s.parameters[k] = c.parameters[k];
-    s.effects = c.effects;
+    s.effects.effects = c.effects;
+    s.effects.restitution = c.restitution;
+    s.effects.friction_coefficient = c.friction_coefficient;
+    s.effects.rolling_friction = c.rolling_friction;
+    s.effects.rolling_model = c.rolling_model;
     return s;
+}
+
+// Checks `slot` against the law's state size and calls f(Composite{}) for it.
+template <class F>
+void with_slot(const epc_law* law, int64_t slot, F&& f) {
+    visit_composite(law->law, [&](auto c, const auto&) {
+        using C = decltype(c);
+        if (slot < 0 || slot >= C::state_size)
+            fail(Status::invalid_argument, "slot = " + std::to_string(slot) + ": this law keeps " +
+                                               std::to_string(C::state_size) + " state slots");
+        f(c);
+    });
 }
 
 }  // namespace
@@ -41,6 +57,8 @@ int32_t epc_law_config_init(epc_law_config* config) {
         config->struct_size = sizeof *config;
         config->law = EPC_LAW_HERTZ;
         config->second_body = EPC_BODY_RIGID_FLAT;
+        config->restitution = 1.0;
+        config->rolling_model = EPC_ROLLING_EPSD;
     });
 }
 
@@ -73,7 +91,7 @@ int32_t epc_law_state_size(const epc_law* law, int64_t* size) {
     return guarded([&] {
         require_pointer(law, "law");
         require_pointer(size, "size");
-        *size = visit_law(law->law, [](auto tag, const auto&) { return static_cast<int64_t>(decltype(tag)::state_size); });
+        *size = visit_composite(law->law, [](auto c, const auto&) { return static_cast<int64_t>(decltype(c)::state_size); });
     });
 }
 
@@ -81,15 +99,23 @@ int32_t epc_law_state_slot_name(const epc_law* law, int64_t slot, const char** n
     return guarded([&] {
         require_pointer(law, "law");
         require_pointer(name, "name");
-        const char* found = visit_law(law->law, [&](auto tag, const auto&) -> const char* {
-            using Law = decltype(tag);
-            if (slot < 0 || slot >= Law::state_size)
-                fail(Status::invalid_argument, "slot = " + std::to_string(slot) + ": law " + Law::name + " has " +
-                                                   std::to_string(Law::state_size) + " state slots");
-            if constexpr (Law::state_size > 0) return Law::slot_names[slot];
-            return nullptr;
-        });
-        *name = found;
+        with_slot(law, slot, [&](auto c) { *name = decltype(c)::slot_name(static_cast<int>(slot)); });
+    });
+}
+
+int32_t epc_law_state_slot_swap_sign(const epc_law* law, int64_t slot, int32_t* sign) {
+    return guarded([&] {
+        require_pointer(law, "law");
+        require_pointer(sign, "sign");
+        with_slot(law, slot, [&](auto c) { *sign = decltype(c)::swap_sign(static_cast<int>(slot)); });
+    });
+}
+
+int32_t epc_law_effects(const epc_law* law, int32_t* effects) {
+    return guarded([&] {
+        require_pointer(law, "law");
+        require_pointer(effects, "effects");
+        *effects = law->law.effects;
     });
 }
 

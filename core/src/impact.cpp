@@ -23,15 +23,19 @@ ImpactResult normal_impact(const AnyLaw& law, double effective_radius, double ef
     require_positive("impact_velocity", impact_velocity);
     if (time_step != 0.0) require_positive("time_step", time_step);
 
-    return visit_law(law, [&](auto tag, const auto& p) {
-        using Law = decltype(tag);
+    return visit_composite(law, [&](auto composite, const auto& p) {
+        using C = decltype(composite);
         ImpactResult result;
         result.time_step = time_step > 0.0 ? time_step
                                            : hertz_contact_time(p.pair.effective_modulus, effective_radius,
                                                                 effective_mass, impact_velocity) /
                                                  2000.0;
         const double dt = result.time_step;
-        typename Law::State state{};
+        typename C::State state{};
+        ContactInput in;
+        in.effective_radius = effective_radius;
+        in.effective_mass = effective_mass;
+        in.normal = Vec3(0.0, 0.0, 1.0);
         // δ is the overlap, u = dδ/dt the approach velocity; m* d²δ/dt² = −F(δ).
         double overlap = 0.0, velocity = impact_velocity, force = 0.0;
         bool touched = false;
@@ -39,7 +43,10 @@ ImpactResult normal_impact(const AnyLaw& law, double effective_radius, double ef
             const double half = velocity - 0.5 * dt * force / effective_mass;
             overlap += dt * half;
             check_contact_inputs(law, overlap, effective_radius, 0);
-            force = Law::update(p, effective_radius, overlap, state).force;
+            // Damping sees the half-step velocity: the rate at which the overlap changed over this step.
+            in.overlap = overlap;
+            in.overlap_rate = half;
+            force = C::update(p, law.effect_parameters, in, state).normal.force;
             velocity = half - 0.5 * dt * force / effective_mass;
             touched = touched || force > 0.0;
             result.max_overlap = std::max(result.max_overlap, overlap);

@@ -39,9 +39,29 @@ void validate_setup(const LawSetup& setup, bool yields) {
                                            ": must be in [0, " + std::to_string(max_law_parameters) + "]");
     for (int k = 0; k < setup.parameter_count; ++k)
         require_finite("parameters[" + std::to_string(k) + "]", setup.parameters[k]);
-    if (setup.effects != 0)
-        fail(Status::unsupported,
-             "effects = " + std::to_string(setup.effects) + ": no effects are available in this version (use 0)");
+    const EffectSetup& e = setup.effects;
+    if (e.effects & ~all_effects)
+        fail(Status::unsupported, "effects = " + std::to_string(e.effects) + ": unknown effect bits (known: damping 1, "
+                                  "tangential 2, rolling 4)");
+    if ((e.effects & damping) && !(std::isfinite(e.restitution) && e.restitution > 0.0 && e.restitution <= 1.0))
+        fail(Status::invalid_argument, "restitution = " + format_value(e.restitution) + ": must be in (0, 1]");
+    if (e.effects & tangential) require_non_negative("friction_coefficient", e.friction_coefficient);
+    if (e.effects & rolling) {
+        require_non_negative("rolling_friction", e.rolling_friction);
+        if (e.rolling_model != rolling_constant_torque && e.rolling_model != rolling_epsd)
+            fail(Status::invalid_argument, "rolling_model = " + std::to_string(e.rolling_model) +
+                                               ": must be EPC_ROLLING_CONSTANT_TORQUE (1) or EPC_ROLLING_EPSD (2)");
+    }
+}
+
+double effective_shear_modulus(const LawSetup& setup) {
+    auto compliance = [](const Material& m) {
+        const double shear_modulus = m.youngs_modulus / (2.0 * (1.0 + m.poisson_ratio));
+        return (2.0 - m.poisson_ratio) / shear_modulus;
+    };
+    double c = compliance(setup.material1);
+    if (setup.second_body == SecondBody::sphere) c += compliance(setup.material2);
+    return 1.0 / c;
 }
 
 PairProperties pair_properties(const LawSetup& setup, bool yields) {

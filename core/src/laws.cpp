@@ -13,6 +13,15 @@ AnyLaw make_law(const LawSetup& setup) {
                                                std::to_string(Law::parameter_names.size()) + " parameters");
         law.parameters = Law::make(setup);
     });
+    const EffectSetup& e = setup.effects;
+    law.effects = e.effects;
+    law.rolling_model = (e.effects & rolling) ? e.rolling_model : rolling_none;
+    if (e.effects & damping) law.effect_parameters.damping_factor = damping_factor_from_restitution(e.restitution);
+    if (e.effects & tangential) {
+        law.effect_parameters.friction_coefficient = e.friction_coefficient;
+        law.effect_parameters.effective_shear_modulus = effective_shear_modulus(setup);
+    }
+    if (e.effects & rolling) law.effect_parameters.rolling_friction = e.rolling_friction;
     return law;
 }
 

@@ -93,6 +93,16 @@ typedef struct epc_material {
 
 #define EPC_MAX_LAW_PARAMETERS 8
 
+/* Effects composed around the normal law, chosen at law creation (bits of epc_law_config.effects). A law pays
+ * time and state only for the effects it was created with: each combination runs its own specialised kernel, and
+ * the state holds only the slots the chosen effects need (epc_law_state_size / epc_law_state_slot_name). */
+#define EPC_EFFECT_DAMPING 1    /* viscous normal damping from a restitution target (needs overlap_rate, mass) */
+#define EPC_EFFECT_TANGENTIAL 2 /* Mindlin no-slip tangential spring k_t = 8 G* a with the Coulomb limit */
+#define EPC_EFFECT_ROLLING 4    /* rolling resistance (model in rolling_model) */
+
+#define EPC_ROLLING_CONSTANT_TORQUE 1 /* |M_r| = μ_r R* F_n against the relative rolling direction */
+#define EPC_ROLLING_EPSD 2            /* elastic–plastic spring-dashpot: spring k_r, capped at μ_r R* F_n */
+
 typedef struct epc_law_config {
     int64_t struct_size;          /* sizeof(epc_law_config) */
     int32_t law;                  /* EPC_LAW_* */
@@ -103,14 +113,18 @@ typedef struct epc_law_config {
                                      (Jackson & Green 2005); otherwise finite, in (0, 10]. For two deformable
                                      bodies p_y is the smaller of the two bodies' A_y σ_y (the softer yields). */
     int32_t parameter_count;      /* how many of parameters[] are set; the rest take the law's defaults */
-    int32_t effects;              /* bit set of effects composed around the normal law; 0 = the bare normal law.
-                                     No effect bits are defined in this version: any other value fails
-                                     EPC_ERR_UNSUPPORTED. */
+    int32_t effects;              /* bit set of EPC_EFFECT_*; 0 = the bare normal law */
     double parameters[EPC_MAX_LAW_PARAMETERS]; /* law-specific, see epc_law_parameter_name(); 0 for laws with none */
+    /* Effect parameters; those of effects not selected are ignored. */
+    double restitution;           /* EPC_EFFECT_DAMPING: target normal restitution e in (0, 1] */
+    double friction_coefficient;  /* EPC_EFFECT_TANGENTIAL: Coulomb μ, finite ≥ 0 */
+    double rolling_friction;      /* EPC_EFFECT_ROLLING: μ_r, finite ≥ 0 (torque limit μ_r R* F_n) */
+    int32_t rolling_model;        /* EPC_EFFECT_ROLLING: EPC_ROLLING_CONSTANT_TORQUE or EPC_ROLLING_EPSD */
+    int32_t reserved;             /* 0 */
 } epc_law_config;
 
 /* Fills *config with defaults: struct_size set, law Hertz, rigid flat, both materials zero (must be set),
- * project-default yield pressure, no extra parameters, no effects. */
+ * project-default yield pressure, no extra parameters, no effects (restitution 1, μ = μ_r = 0, EPSD rolling). */
 EPC_API int32_t epc_law_config_init(epc_law_config* config);
 
 typedef struct epc_law epc_law;         /* opaque, immutable after creation: share it freely across threads */
@@ -127,8 +141,14 @@ EPC_API int32_t epc_law_id(const epc_law* law, int32_t* id);
 /* Doubles of per-contact state the law keeps (0 for Hertz, 2 for Thornton). An all-zero state is a fresh,
  * never-touched contact for every law, so hosts may zero-fill new history. */
 EPC_API int32_t epc_law_state_size(const epc_law* law, int64_t* size);
-/* Name of state slot `slot` (e.g. "max_overlap_m"), static storage. */
+/* Name of state slot `slot` (e.g. "max_overlap_m"), static storage. The normal law's slots come first, then
+ * those of each selected effect in the order damping, tangential, rolling. */
 EPC_API int32_t epc_law_state_slot_name(const epc_law* law, int64_t slot, const char** name);
+/* How slot `slot` transforms when the two bodies of the contact swap roles: *sign = +1 (a scalar such as the
+ * maximum overlap: unchanged) or −1 (a vector component such as the tangential force on body 1: negated). */
+EPC_API int32_t epc_law_state_slot_swap_sign(const epc_law* law, int64_t slot, int32_t* sign);
+/* The effects the law was created with (bits of EPC_EFFECT_*). */
+EPC_API int32_t epc_law_effects(const epc_law* law, int32_t* effects);
 
 /* Scales of the law for a contact of effective radius R* (they are what the laws are normalised by). */
 typedef struct epc_law_scales {
@@ -175,6 +195,28 @@ EPC_API void epc_contact_destroy(epc_contact** contact);
  * radius (m) only if the pointers are non-NULL. On failure nothing is written and the state is unchanged. */
 EPC_API int32_t epc_contact_update(epc_contact* contact, double overlap, double* force, double* stiffness,
                                    double* contact_radius);
+/* The same update with the inputs and outputs of effects (see epc_batch for their meaning). Fields of effects
+ * the law was not created with are ignored (inputs) or set to 0 (outputs). */
+typedef struct epc_contact_input {
+    int64_t struct_size; /* sizeof(epc_contact_input) */
+    double overlap;
+    double overlap_rate;
+    double normal[3];
+    double tangential_increment[3];
+    double rotation_increment[3];
+} epc_contact_input;
+typedef struct epc_contact_output {
+    int64_t struct_size; /* sizeof(epc_contact_output) */
+    double force;
+    double stiffness;
+    double contact_radius;
+    int32_t branch;
+    int32_t reserved;
+    double tangential_force[3];
+    double rolling_torque[3];
+} epc_contact_output;
+EPC_API int32_t epc_contact_update_effects(epc_contact* contact, const epc_contact_input* input,
+                                           epc_contact_output* output);
 /* Branch of the last successful update (EPC_BRANCH_SEPARATED before the first). */
 EPC_API int32_t epc_contact_branch(const epc_contact* contact, int32_t* branch);
 /* Back to a fresh contact (state zeroed). */
@@ -202,22 +244,39 @@ typedef struct epc_batch {
     int64_t overlap_stride;
     const double* effective_radius;
     int64_t effective_radius_stride;
-    const double* effective_mass; /* only laws with effects that need it; may be NULL otherwise */
+    const double* effective_mass; /* kg, > 0: EPC_EFFECT_DAMPING only; may be NULL otherwise */
     int64_t effective_mass_stride;
     double* state; /* in/out; may be NULL only for laws with state size 0 */
     int64_t state_slot_stride;
     int64_t state_contact_stride;
-    double* force; /* out, required */
+    double* force; /* out, required: the total normal force (elastic–plastic + damping), ≥ 0 */
     int64_t force_stride;
-    double* stiffness; /* out, NULL = skip */
+    double* stiffness; /* out, NULL = skip: dF/dδ of the normal law */
     int64_t stiffness_stride;
     double* contact_radius; /* out, NULL = skip */
     int64_t contact_radius_stride;
     int32_t* branch; /* out, NULL = skip */
     int64_t branch_stride;
+    /* Effect inputs and outputs: required for the effects the law was created with, ignored otherwise.
+     * Vectors are 3 consecutive doubles (x, y, z) per contact; their stride is between contacts (3 if packed). */
+    const double* overlap_rate; /* dδ/dt, m/s (> 0 approaching): EPC_EFFECT_DAMPING */
+    int64_t overlap_rate_stride;
+    const double* normal; /* unit contact normal, from body 1 towards body 2: TANGENTIAL, ROLLING */
+    int64_t normal_stride;
+    const double* tangential_increment; /* relative tangential displacement of body 1's contact point against
+                                           body 2's over the step, m: EPC_EFFECT_TANGENTIAL */
+    int64_t tangential_increment_stride;
+    const double* rotation_increment; /* relative rolling rotation of body 1 against body 2 over the step, rad:
+                                         EPC_EFFECT_ROLLING */
+    int64_t rotation_increment_stride;
+    double* tangential_force; /* out: tangential force on body 1, N (TANGENTIAL) */
+    int64_t tangential_force_stride;
+    double* rolling_torque; /* out: rolling-resistance torque on body 1, N m (ROLLING) */
+    int64_t rolling_torque_stride;
 } epc_batch;
 
-/* Fills *batch with struct_size, count = 0, all pointers NULL, unit strides, SoA state strides unset (0). */
+/* Fills *batch with struct_size, count = 0, all pointers NULL, unit strides (3 for vectors), SoA state strides
+ * unset (0). */
 EPC_API int32_t epc_batch_init(epc_batch* batch);
 EPC_API int32_t epc_batch_update(const epc_law* law, const epc_batch* batch);
 
@@ -280,6 +339,9 @@ typedef struct epc_api {
     int32_t (*batch_init)(epc_batch*);
     int32_t (*batch_update)(const epc_law*, const epc_batch*);
     int32_t (*normal_impact)(const epc_law*, double, double, double, double, epc_impact_result*);
+    int32_t (*law_state_slot_swap_sign)(const epc_law*, int64_t, int32_t*);
+    int32_t (*law_effects)(const epc_law*, int32_t*);
+    int32_t (*contact_update_effects)(epc_contact*, const epc_contact_input*, epc_contact_output*);
     /* new entries go here, below a comment naming the version that adds them */
 } epc_api;
 

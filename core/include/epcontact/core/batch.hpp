@@ -1,18 +1,21 @@
 // Batched evaluation over structure-of-arrays views of caller-owned memory. The kernel calls the very same
-// Law::update as the per-contact handle, so both paths produce bit-identical forces and states.
+// Composite<Law, Effects, Rolling>::update as the per-contact handle, so both paths produce bit-identical forces
+// and states; inputs of effects the law was not created with are never read.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
 #include <string>
 
+#include "epcontact/core/composite.hpp"
 #include "epcontact/core/error.hpp"
 #include "epcontact/core/laws.hpp"
 #include "epcontact/core/response.hpp"
 
 namespace epcontact {
 
-// The C ABI's epc_batch, without its struct_size.
+// The C ABI's epc_batch, without its struct_size. Vectors: 3 consecutive doubles per contact, stride between
+// contacts.
 struct BatchView {
     std::int64_t count = 0;
     const double* overlap = nullptr;
@@ -32,11 +35,23 @@ struct BatchView {
     std::int64_t contact_radius_stride = 1;
     std::int32_t* branch = nullptr;
     std::int64_t branch_stride = 1;
+    const double* overlap_rate = nullptr;
+    std::int64_t overlap_rate_stride = 1;
+    const double* normal = nullptr;
+    std::int64_t normal_stride = 3;
+    const double* tangential_increment = nullptr;
+    std::int64_t tangential_increment_stride = 3;
+    const double* rotation_increment = nullptr;
+    std::int64_t rotation_increment_stride = 3;
+    double* tangential_force = nullptr;
+    std::int64_t tangential_force_stride = 3;
+    double* rolling_torque = nullptr;
+    std::int64_t rolling_torque_stride = 3;
 };
 
 std::string indexed(const char* array, std::int64_t i);
 
-// Checks one contact's inputs: overlap finite and within range, radius finite > 0. Used by both paths.
+// Checks one contact's overlap and radius; used by every path.
 inline void check_contact_inputs(const AnyLaw& law, double overlap, double effective_radius, std::int64_t i) {
     if (!(std::isfinite(effective_radius) && effective_radius > 0.0))
         fail(Status::invalid_argument, indexed("effective_radius", i) + " = " + format_value(effective_radius) +
@@ -50,35 +65,82 @@ inline void check_contact_inputs(const AnyLaw& law, double overlap, double effec
                                         format_value(law.max_overlap_ratio * effective_radius) + " m");
 }
 
+// Checks the inputs of the effects C has: finite rate and mass > 0 (damping), a unit normal and finite increments.
+template <class C>
+void check_effect_inputs(const ContactInput& in, std::int64_t i) {
+    if constexpr (C::has_damping) {
+        if (!(std::isfinite(in.effective_mass) && in.effective_mass > 0.0))
+            fail(Status::invalid_argument, indexed("effective_mass", i) + " = " + format_value(in.effective_mass) +
+                                               ": must be finite and > 0 for damping");
+        if (!std::isfinite(in.overlap_rate))
+            fail(Status::invalid_argument,
+                 indexed("overlap_rate", i) + " = " + format_value(in.overlap_rate) + ": must be finite");
+    }
+    if constexpr (C::has_tangential || C::has_rolling) {
+        const double norm = in.normal.norm();
+        if (!(std::isfinite(norm) && std::fabs(norm - 1.0) <= 1e-6))
+            fail(Status::invalid_argument, indexed("normal", i) + " has length " + format_value(norm) +
+                                               ": must be a unit vector (within 1e-6)");
+    }
+    if constexpr (C::has_tangential)
+        if (!in.tangential_increment.allFinite())
+            fail(Status::invalid_argument, indexed("tangential_increment", i) + " is not finite");
+    if constexpr (C::has_rolling)
+        if (!in.rotation_increment.allFinite())
+            fail(Status::invalid_argument, indexed("rotation_increment", i) + " is not finite");
+}
+
+template <class C>
+ContactInput load_input(const BatchView& b, std::int64_t i) {
+    ContactInput in;
+    in.overlap = b.overlap[i * b.overlap_stride];
+    in.effective_radius = b.effective_radius[i * b.effective_radius_stride];
+    if constexpr (C::has_damping) {
+        in.effective_mass = b.effective_mass[i * b.effective_mass_stride];
+        in.overlap_rate = b.overlap_rate[i * b.overlap_rate_stride];
+    }
+    if constexpr (C::has_tangential || C::has_rolling) in.normal = Vec3(b.normal + i * b.normal_stride);
+    if constexpr (C::has_tangential)
+        in.tangential_increment = Vec3(b.tangential_increment + i * b.tangential_increment_stride);
+    if constexpr (C::has_rolling) in.rotation_increment = Vec3(b.rotation_increment + i * b.rotation_increment_stride);
+    return in;
+}
+
+template <class C>
+void load_state(const BatchView& b, std::int64_t i, typename C::State& s) {
+    for (int k = 0; k < C::state_size; ++k) s[k] = b.state[k * b.state_slot_stride + i * b.state_contact_stride];
+}
+
 // Validates everything first: nothing is written unless every contact is valid.
-template <class Law>
-void validate_batch(const AnyLaw& law, const typename Law::Parameters& p, const BatchView& b) {
-    typename Law::State s{};
+template <class C, class Parameters>
+void validate_batch(const AnyLaw& law, const Parameters& p, const BatchView& b) {
+    typename C::State s{};
     for (std::int64_t i = 0; i < b.count; ++i) {
-        const double radius = b.effective_radius[i * b.effective_radius_stride];
-        check_contact_inputs(law, b.overlap[i * b.overlap_stride], radius, i);
-        for (int k = 0; k < Law::state_size; ++k)
-            s[k] = b.state[k * b.state_slot_stride + i * b.state_contact_stride];
+        const ContactInput in = load_input<C>(b, i);
+        check_contact_inputs(law, in.overlap, in.effective_radius, i);
+        check_effect_inputs<C>(in, i);
+        load_state<C>(b, i, s);
         try {
-            Law::check_state(p, radius, s);
+            C::check_state(p, in.effective_radius, s);
         } catch (const Error& e) {
             fail(e.status(), "contact " + std::to_string(i) + ": " + e.what());
         }
     }
 }
 
-template <class Law>
-void run_batch(const typename Law::Parameters& p, const BatchView& b) noexcept {
-    typename Law::State s{};
+template <class C, class Parameters>
+void run_batch(const Parameters& p, const EffectParameters& e, const BatchView& b) noexcept {
+    typename C::State s{};
     for (std::int64_t i = 0; i < b.count; ++i) {
-        for (int k = 0; k < Law::state_size; ++k) s[k] = b.state[k * b.state_slot_stride + i * b.state_contact_stride];
-        const NormalResponse r =
-            Law::update(p, b.effective_radius[i * b.effective_radius_stride], b.overlap[i * b.overlap_stride], s);
-        for (int k = 0; k < Law::state_size; ++k) b.state[k * b.state_slot_stride + i * b.state_contact_stride] = s[k];
-        b.force[i * b.force_stride] = r.force;
-        if (b.stiffness) b.stiffness[i * b.stiffness_stride] = r.stiffness;
-        if (b.contact_radius) b.contact_radius[i * b.contact_radius_stride] = r.contact_radius;
-        if (b.branch) b.branch[i * b.branch_stride] = static_cast<std::int32_t>(r.branch);
+        load_state<C>(b, i, s);
+        const ContactOutput r = C::update(p, e, load_input<C>(b, i), s);
+        for (int k = 0; k < C::state_size; ++k) b.state[k * b.state_slot_stride + i * b.state_contact_stride] = s[k];
+        b.force[i * b.force_stride] = r.normal.force;
+        if (b.stiffness) b.stiffness[i * b.stiffness_stride] = r.normal.stiffness;
+        if (b.contact_radius) b.contact_radius[i * b.contact_radius_stride] = r.normal.contact_radius;
+        if (b.branch) b.branch[i * b.branch_stride] = static_cast<std::int32_t>(r.normal.branch);
+        if constexpr (C::has_tangential) Eigen::Map<Vec3>(b.tangential_force + i * b.tangential_force_stride) = r.tangential_force;
+        if constexpr (C::has_rolling) Eigen::Map<Vec3>(b.rolling_torque + i * b.rolling_torque_stride) = r.rolling_torque;
     }
 }
 

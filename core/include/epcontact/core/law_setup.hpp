@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 
+#include "epcontact/core/effects.hpp"
 #include "epcontact/core/material.hpp"
 
 namespace epcontact {
@@ -22,7 +23,7 @@ struct LawSetup {
     double yield_pressure_factor = 0.0; // A_y override; 0 = default_yield_pressure_factor(ν)
     int parameter_count = 0;
     std::array<double, max_law_parameters> parameters{};
-    std::int32_t effects = 0;
+    EffectSetup effects;
 };
 
 struct PairProperties {
@@ -33,6 +34,9 @@ struct PairProperties {
 // Checks the materials and the override (throws Error naming the field and value). `yields` says whether the law
 // needs σ_y > 0; elastic laws only need it finite.
 void validate_setup(const LawSetup& setup, bool yields);
+
+// G*: 1/G* = (2−ν1)/G1 + (2−ν2)/G2 with G = E/(2(1+ν)); a rigid flat contributes nothing (spec "Conventions").
+double effective_shear_modulus(const LawSetup& setup);
 
 // E* from both bodies; p_y = A_y σ_y of the body that yields first (the smaller A_y σ_y of the deformable ones).
 PairProperties pair_properties(const LawSetup& setup, bool yields);

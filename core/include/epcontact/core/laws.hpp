@@ -8,6 +8,8 @@
 #include <utility>
 #include <variant>
 
+#include "epcontact/core/composite.hpp"
+#include "epcontact/core/effects.hpp"
 #include "epcontact/core/error.hpp"
 #include "epcontact/core/hertz.hpp"
 #include "epcontact/core/law_setup.hpp"
@@ -54,10 +56,13 @@ void for_each_law_impl(F&& f, LawList<Laws...>) {
 template <class F>
 void for_each_law(F&& f) { for_each_law_impl(std::forward<F>(f), AllLaws{}); }
 
-// A law with its parameters, as a law handle holds it.
+// A law with its parameters and its effects, as a law handle holds it.
 struct AnyLaw {
     LawId id = LawId::hertz;
     AllLaws::Parameters parameters;
+    std::int32_t effects = 0;       // Effect bits chosen at creation
+    std::int32_t rolling_model = rolling_none;
+    EffectParameters effect_parameters;
     double max_overlap_ratio = 1.0; // updates beyond overlap = ratio · R* are rejected (see epc_law_scales)
 };
 
@@ -72,6 +77,18 @@ decltype(auto) visit_law(const AnyLaw& law, F&& f) {
             return f(Law{}, p);
         },
         law.parameters);
+}
+
+// Calls f(Composite<Law, Effects, Rolling>{}, law parameters) for the law with its effects: the one dispatch
+// every path (handle, batch, impact) goes through before its loop.
+template <class F>
+decltype(auto) visit_composite(const AnyLaw& law, F&& f) {
+    return visit_law(law, [&](auto tag, const auto& p) -> decltype(auto) {
+        using Law = decltype(tag);
+        return with_composite<Law>(law.effects, law.rolling_model, [&](auto composite) -> decltype(auto) {
+            return f(composite, p);
+        });
+    });
 }
 
 }  // namespace epcontact

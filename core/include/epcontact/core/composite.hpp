@@ -1,0 +1,121 @@
+// A normal law with the effects chosen at law creation, as one type: Composite<Law, Effects, RollingModel>.
+// Every `if constexpr` below removes an effect the law was not created with, so a bare law's update compiles to
+// exactly Law::update, and its state holds exactly the law's slots. Slot layout: the normal law's slots, then the
+// tangential spring's, then the rolling spring's.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <type_traits>
+
+#include "epcontact/core/damping.hpp"
+#include "epcontact/core/error.hpp"
+#include "epcontact/core/effects.hpp"
+#include "epcontact/core/response.hpp"
+#include "epcontact/core/rolling.hpp"
+#include "epcontact/core/tangential.hpp"
+
+namespace epcontact {
+
+struct ContactOutput {
+    NormalResponse normal; // normal.force is the total normal force (with damping)
+    Vec3 tangential_force = Vec3::Zero();
+    Vec3 rolling_torque = Vec3::Zero();
+};
+
+template <class Law, std::int32_t Effects, std::int32_t Rolling>
+struct Composite {
+    static constexpr bool has_damping = (Effects & damping) != 0;
+    static constexpr bool has_tangential = (Effects & tangential) != 0;
+    static constexpr bool has_rolling = (Effects & rolling) != 0;
+    using RollingPart = RollingResistance<Rolling>;
+    static constexpr int tangential_offset = Law::state_size;
+    static constexpr int rolling_offset = tangential_offset + (has_tangential ? TangentialSpring::state_size : 0);
+    static constexpr int state_size = rolling_offset + (has_rolling ? RollingPart::state_size : 0);
+    using State = std::array<double, state_size>;
+    using NormalState = typename Law::State;
+
+    static_assert(has_rolling || Rolling == rolling_none, "a rolling model without the rolling effect");
+
+    static void check_state(const typename Law::Parameters& p, double radius, const State& s) {
+        NormalState normal{};
+        for (int k = 0; k < Law::state_size; ++k) normal[k] = s[k];
+        Law::check_state(p, radius, normal);
+        for (int k = Law::state_size; k < state_size; ++k)
+            if (!std::isfinite(s[k]))
+                fail(Status::invalid_state, "state slot " + std::to_string(k) + " = " + format_value(s[k]) +
+                                                ": effect state must be finite");
+        if constexpr (has_tangential)
+            if (s[tangential_offset + 3] < 0.0)
+                fail(Status::invalid_state, "previous_contact_radius_m = " + format_value(s[tangential_offset + 3]) +
+                                                ": must be >= 0");
+    }
+
+    static ContactOutput update(const typename Law::Parameters& p, const EffectParameters& e, const ContactInput& in,
+                                State& s) {
+        ContactOutput out;
+        if constexpr (state_size == Law::state_size) {
+            (void)e;
+            out.normal = Law::update(p, in.effective_radius, in.overlap, s);
+        } else {
+            NormalState normal{};
+            for (int k = 0; k < Law::state_size; ++k) normal[k] = s[k];
+            out.normal = Law::update(p, in.effective_radius, in.overlap, normal);
+            for (int k = 0; k < Law::state_size; ++k) s[k] = normal[k];
+        }
+        const NormalResponse elastic_plastic = out.normal;
+        if constexpr (has_damping) out.normal.force = damped_normal_force(e, elastic_plastic, in);
+        if constexpr (has_tangential)
+            out.tangential_force = TangentialSpring::update(e, elastic_plastic, out.normal.force, in, s, tangential_offset);
+        if constexpr (has_rolling)
+            out.rolling_torque = RollingPart::update(e, elastic_plastic, out.normal.force, in, s, rolling_offset);
+        return out;
+    }
+
+    static const char* slot_name(int slot) {
+        if (slot < Law::state_size) {
+            if constexpr (Law::state_size > 0) return Law::slot_names[slot];
+        } else if (has_tangential && slot < rolling_offset) {
+            return TangentialSpring::slot_names[slot - tangential_offset];
+        } else if constexpr (RollingPart::state_size > 0) {
+            return RollingPart::slot_names[slot - rolling_offset];
+        }
+        return "";
+    }
+
+    static int swap_sign(int slot) {
+        if (slot < Law::state_size) return +1;  // normal-law history is scalar
+        if (has_tangential && slot < rolling_offset) return TangentialSpring::swap_signs[slot - tangential_offset];
+        return -1;                             // rolling torque components
+    }
+};
+
+// Calls f(Composite<Law, E, R>{}) for the effect combination (effects, rolling model) known at law creation.
+template <class Law, class F>
+decltype(auto) with_composite(std::int32_t effects, std::int32_t rolling_model, F&& f) {
+    const bool roll = (effects & rolling) != 0;
+    const std::int32_t model = roll ? rolling_model : rolling_none;
+    auto pick = [&](auto e_tag) -> decltype(auto) {
+        constexpr std::int32_t E = decltype(e_tag)::value;
+        if constexpr ((E & rolling) != 0) {
+            if (model == rolling_constant_torque) return f(Composite<Law, E, rolling_constant_torque>{});
+            return f(Composite<Law, E, rolling_epsd>{});
+        } else {
+            return f(Composite<Law, E, rolling_none>{});
+        }
+    };
+    switch (effects & all_effects) {
+        case 0: return pick(std::integral_constant<std::int32_t, 0>{});
+        case 1: return pick(std::integral_constant<std::int32_t, 1>{});
+        case 2: return pick(std::integral_constant<std::int32_t, 2>{});
+        case 3: return pick(std::integral_constant<std::int32_t, 3>{});
+        case 4: return pick(std::integral_constant<std::int32_t, 4>{});
+        case 5: return pick(std::integral_constant<std::int32_t, 5>{});
+        case 6: return pick(std::integral_constant<std::int32_t, 6>{});
+        default: return pick(std::integral_constant<std::int32_t, 7>{});
+    }
+}
+
+}  // namespace epcontact

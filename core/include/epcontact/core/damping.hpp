@@ -1,0 +1,27 @@
+// Viscous normal damping from a restitution target, in the form LIGGGHTS, LAMMPS and Chrono share for Hertz
+// (spec "Tangential and damping"):
+//   β = ln e / √(ln² e + π²),  F_d = −2 √(5/6) β √(S_n m*) dδ/dt,
+// with S_n the normal law's tangent stiffness dF/dδ (= 2 E* a for Hertz, the S_n of those codes). The total normal
+// force is clamped at 0: damping never pulls the bodies together (a separating contact just loses contact force).
+#pragma once
+
+#include <cmath>
+
+#include "epcontact/core/effects.hpp"
+#include "epcontact/core/response.hpp"
+
+namespace epcontact {
+
+inline double damping_factor_from_restitution(double restitution) {
+    const double log_e = std::log(restitution);
+    const double beta = log_e / std::sqrt(log_e * log_e + M_PI * M_PI);
+    return -2.0 * std::sqrt(5.0 / 6.0) * beta;
+}
+
+inline double damped_normal_force(const EffectParameters& e, const NormalResponse& normal, const ContactInput& in) {
+    if (normal.force <= 0.0) return 0.0;
+    const double viscous = e.damping_factor * std::sqrt(normal.stiffness * in.effective_mass) * in.overlap_rate;
+    return std::fmax(0.0, normal.force + viscous);
+}
+
+}  // namespace epcontact

@@ -1,0 +1,45 @@
+// Effects a scene may compose around any normal law: their setup, the per-contact inputs they read and the
+// outputs they write. Which effects a law has is fixed at law creation; composite.hpp builds one specialised
+// update per combination, so an effect a scene leaves out costs neither time nor state.
+#pragma once
+
+#include <cstdint>
+
+#include <Eigen/Core>
+
+namespace epcontact {
+
+using Vec3 = Eigen::Vector3d;
+
+// The C ABI's EPC_EFFECT_* bits and EPC_ROLLING_* models.
+enum Effect : std::int32_t { damping = 1, tangential = 2, rolling = 4 };
+constexpr std::int32_t all_effects = damping | tangential | rolling;
+enum RollingModel : std::int32_t { rolling_none = 0, rolling_constant_torque = 1, rolling_epsd = 2 };
+
+struct EffectSetup {
+    std::int32_t effects = 0;
+    double restitution = 1.0;          // damping: target e in (0, 1]
+    double friction_coefficient = 0.0; // tangential: Coulomb μ
+    double rolling_friction = 0.0;     // rolling: μ_r
+    std::int32_t rolling_model = rolling_epsd;
+};
+
+// Derived once per law.
+struct EffectParameters {
+    double damping_factor = 0.0;          // 2 √(5/6) (−β), β = ln e / √(ln² e + π²)
+    double friction_coefficient = 0.0;    // μ
+    double effective_shear_modulus = 0.0; // G*: 1/G* = (2−ν1)/G1 + (2−ν2)/G2
+    double rolling_friction = 0.0;        // μ_r
+};
+
+struct ContactInput {
+    double overlap = 0.0;
+    double effective_radius = 0.0;
+    double effective_mass = 0.0;  // damping
+    double overlap_rate = 0.0;    // damping
+    Vec3 normal = Vec3::Zero();   // tangential, rolling
+    Vec3 tangential_increment = Vec3::Zero();
+    Vec3 rotation_increment = Vec3::Zero();
+};
+
+}  // namespace epcontact
