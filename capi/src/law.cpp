@@ -18,6 +18,8 @@ namespace {
 Material to_material(const epc_material& m) { return Material{m.youngs_modulus, m.poisson_ratio, m.yield_stress}; }
 
 LawSetup to_setup(const epc_law_config& c) {
+    if (c.limit_damping != 0 && c.limit_damping != 1)
+        fail(Status::invalid_argument, "limit_damping = " + std::to_string(c.limit_damping) + ": must be 0 or 1");
     LawSetup s;
     s.law = static_cast<LawId>(c.law);
     s.second_body = static_cast<SecondBody>(c.second_body);
@@ -31,6 +33,7 @@ LawSetup to_setup(const epc_law_config& c) {
     s.effects.friction_coefficient = c.friction_coefficient;
     s.effects.rolling_friction = c.rolling_friction;
     s.effects.rolling_model = c.rolling_model;
+    s.effects.limit_damping = c.limit_damping != 0;
     return s;
 }
 

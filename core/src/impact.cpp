@@ -46,13 +46,15 @@ ImpactResult normal_impact(const AnyLaw& law, double effective_radius, double ef
             // Damping sees the half-step velocity: the rate at which the overlap changed over this step.
             in.overlap = overlap;
             in.overlap_rate = half;
-            force = C::update(p, law.effect_parameters, in, state).normal.force;
+            const ContactOutput out = C::update(p, law.effect_parameters, in, state);
+            force = out.normal.force;
             velocity = half - 0.5 * dt * force / effective_mass;
-            touched = touched || force > 0.0;
+            const bool separated = out.normal.branch == Branch::separated;
+            touched = touched || !separated;
             result.max_overlap = std::max(result.max_overlap, overlap);
             result.max_force = std::max(result.max_force, force);
-            // The contact is over once the force is gone while the bodies move apart.
-            if (touched && force == 0.0 && velocity < 0.0) {
+            // The contact is over once the law says separated while the bodies move apart.
+            if (touched && separated && velocity < 0.0) {
                 result.steps = step;
                 result.contact_time = step * dt;
                 result.restitution = -velocity / impact_velocity;

@@ -16,7 +16,10 @@ AnyLaw make_law(const LawSetup& setup) {
     const EffectSetup& e = setup.effects;
     law.effects = e.effects;
     law.rolling_model = (e.effects & rolling) ? e.rolling_model : rolling_none;
-    if (e.effects & damping) law.effect_parameters.damping_factor = damping_factor_from_restitution(e.restitution);
+    if (e.effects & damping) {
+        law.effect_parameters.damping_factor = damping_factor_from_restitution(e.restitution);
+        law.effect_parameters.limit_damping = e.limit_damping;
+    }
     if (e.effects & tangential) {
         law.effect_parameters.friction_coefficient = e.friction_coefficient;
         law.effect_parameters.effective_shear_modulus = effective_shear_modulus(setup);

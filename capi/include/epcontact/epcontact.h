@@ -120,7 +120,10 @@ typedef struct epc_law_config {
     double friction_coefficient;  /* EPC_EFFECT_TANGENTIAL: Coulomb μ, finite ≥ 0 */
     double rolling_friction;      /* EPC_EFFECT_ROLLING: μ_r, finite ≥ 0 (torque limit μ_r R* F_n) */
     int32_t rolling_model;        /* EPC_EFFECT_ROLLING: EPC_ROLLING_CONSTANT_TORQUE or EPC_ROLLING_EPSD */
-    int32_t reserved;             /* 0 */
+    int32_t limit_damping;        /* EPC_EFFECT_DAMPING: 0 (default) lets the dashpot pull briefly as the contact opens,
+                                     as LIGGGHTS and LAMMPS do by default, so the restitution target holds;
+                                     1 clamps the total normal force at ≥ 0 (LAMMPS `limit_damping`), which
+                                     returns more energy than the target says. */
 } epc_law_config;
 
 /* Fills *config with defaults: struct_size set, law Hertz, rigid flat, both materials zero (must be set),
@@ -249,7 +252,8 @@ typedef struct epc_batch {
     double* state; /* in/out; may be NULL only for laws with state size 0 */
     int64_t state_slot_stride;
     int64_t state_contact_stride;
-    double* force; /* out, required: the total normal force (elastic–plastic + damping), ≥ 0 */
+    double* force; /* out, required: the total normal force (elastic–plastic + damping); ≥ 0 except for a law with
+                      damping and limit_damping = 0, whose dashpot may pull while the contact opens */
     int64_t force_stride;
     double* stiffness; /* out, NULL = skip: dF/dδ of the normal law */
     int64_t stiffness_stride;

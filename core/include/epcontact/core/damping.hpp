@@ -1,8 +1,10 @@
 // Viscous normal damping from a restitution target, in the form LIGGGHTS, LAMMPS and Chrono share for Hertz
 // (spec "Tangential and damping"):
 //   β = ln e / √(ln² e + π²),  F_d = −2 √(5/6) β √(S_n m*) dδ/dt,
-// with S_n the normal law's tangent stiffness dF/dδ (= 2 E* a for Hertz, the S_n of those codes). The total normal
-// force is clamped at 0: damping never pulls the bodies together (a separating contact just loses contact force).
+// with S_n the normal law's tangent stiffness dF/dδ (= 2 E* a for Hertz, the S_n of those codes). By default the
+// dashpot may pull while the contact opens (as in those codes): the β(e) relation is calibrated that way, and a
+// Hertz impact then returns with e. limit_damping clamps the total at 0 (LAMMPS `limit_damping`) and returns
+// more energy than e says. Separated contacts (no elastic–plastic force) carry no damping force either way.
 #pragma once
 
 #include <cmath>
@@ -21,7 +23,7 @@ inline double damping_factor_from_restitution(double restitution) {
 inline double damped_normal_force(const EffectParameters& e, const NormalResponse& normal, const ContactInput& in) {
     if (normal.force <= 0.0) return 0.0;
     const double viscous = e.damping_factor * std::sqrt(normal.stiffness * in.effective_mass) * in.overlap_rate;
-    return std::fmax(0.0, normal.force + viscous);
+    return e.limit_damping ? std::fmax(0.0, normal.force + viscous) : normal.force + viscous;
 }
 
 }  // namespace epcontact

@@ -22,6 +22,7 @@ struct EffectSetup {
     double friction_coefficient = 0.0; // tangential: Coulomb μ
     double rolling_friction = 0.0;     // rolling: μ_r
     std::int32_t rolling_model = rolling_epsd;
+    bool limit_damping = false;        // damping: clamp the total normal force at ≥ 0
 };
 
 // Derived once per law.
@@ -30,6 +31,7 @@ struct EffectParameters {
     double friction_coefficient = 0.0;    // μ
     double effective_shear_modulus = 0.0; // G*: 1/G* = (2−ν1)/G1 + (2−ν2)/G2
     double rolling_friction = 0.0;        // μ_r
+    bool limit_damping = false;
 };
 
 struct ContactInput {
