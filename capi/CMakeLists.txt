@@ -1,5 +1,5 @@
 # The stable C ABI: libepcontact.so.<ABI> (only epc_* exported) and libepcontact.a.
-set(EPC_CAPI_SOURCES src/status.cpp src/law.cpp src/contact.cpp src/api_table.cpp)
+set(EPC_CAPI_SOURCES src/status.cpp src/law.cpp src/contact.cpp src/scene.cpp src/api_table.cpp)
 
 add_library(epcontact SHARED ${EPC_CAPI_SOURCES} $<TARGET_OBJECTS:epcontact_core>)
 add_library(epcontact_static STATIC ${EPC_CAPI_SOURCES} $<TARGET_OBJECTS:epcontact_core>)
@@ -8,7 +8,7 @@ foreach(target epcontact epcontact_static)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
-  target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
+  target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
 endforeach()
 set_target_properties(epcontact PROPERTIES

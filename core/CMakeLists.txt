@@ -5,8 +5,9 @@ add_library(epcontact_core OBJECT
   src/laws.cpp
   src/batch.cpp
   src/impact.cpp
+  src/scene.cpp
 )
 target_include_directories(epcontact_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(epcontact_core PUBLIC Eigen3::Eigen)
+target_link_libraries(epcontact_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_options(epcontact_core PRIVATE -Wall -Wextra -Wpedantic)

@@ -40,6 +40,12 @@ const epc_api api_table = {
     epc_law_state_slot_swap_sign,
     epc_law_effects,
     epc_contact_update_effects,
+    epc_scene_load_file,
+    epc_scene_load_string,
+    epc_scene_destroy,
+    epc_scene_material_count,
+    epc_scene_material_get,
+    epc_scene_law,
 };
 
 }  // namespace

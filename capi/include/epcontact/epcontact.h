@@ -304,6 +304,26 @@ EPC_API int32_t epc_normal_impact(const epc_law* law, double effective_radius, d
                                   double impact_velocity, double time_step, epc_impact_result* result);
 
 /* ---------------------------------------------------------------------------------------------------------
+ * Scene files (JSON, README "Scene files"): materials, which pairs interact, and per pair the normal law and its
+ * effects. Loading validates everything and creates every pair's law; errors name the key path
+ * ("interactions[1].effects.tangential.friction_coefficient = -1: ..."). A scene is immutable once loaded and
+ * may be shared by threads; the laws it hands out belong to it (do not destroy them) and live as long as it.
+ * ------------------------------------------------------------------------------------------------------- */
+typedef struct epc_scene epc_scene;
+EPC_API int32_t epc_scene_load_file(const char* path, epc_scene** scene);
+EPC_API int32_t epc_scene_load_string(const char* json, epc_scene** scene);
+EPC_API void epc_scene_destroy(epc_scene** scene); /* sets *scene = NULL; NULL-safe */
+EPC_API int32_t epc_scene_material_count(const epc_scene* scene, int32_t* count);
+/* Material `index`: its name (static while the scene lives), properties, density (0 if not given) and whether it is
+ * a rigid flat (1) or a deformable sphere material (0). Any output pointer may be NULL. */
+EPC_API int32_t epc_scene_material_get(const epc_scene* scene, int32_t index, const char** name,
+                                       epc_material* material, double* density, int32_t* rigid_flat);
+/* The law between two materials (either order); *law = NULL (and EPC_OK) if the scene says they do not interact.
+ * For a sphere material against a rigid flat the law is the sphere's law against the flat. */
+EPC_API int32_t epc_scene_law(const epc_scene* scene, const char* material1, const char* material2,
+                              const epc_law** law);
+
+/* ---------------------------------------------------------------------------------------------------------
  * Function table for dlopen users: resolve the one symbol `epc_get_api`, ask for the ABI version you were
  * compiled against, and call everything through the table. The table is append-only: entries are only ever
  * added at the end, each group marked with the library version that added it, so a table of a newer library
@@ -346,6 +366,12 @@ typedef struct epc_api {
     int32_t (*law_state_slot_swap_sign)(const epc_law*, int64_t, int32_t*);
     int32_t (*law_effects)(const epc_law*, int32_t*);
     int32_t (*contact_update_effects)(epc_contact*, const epc_contact_input*, epc_contact_output*);
+    int32_t (*scene_load_file)(const char*, epc_scene**);
+    int32_t (*scene_load_string)(const char*, epc_scene**);
+    void (*scene_destroy)(epc_scene**);
+    int32_t (*scene_material_count)(const epc_scene*, int32_t*);
+    int32_t (*scene_material_get)(const epc_scene*, int32_t, const char**, epc_material*, double*, int32_t*);
+    int32_t (*scene_law)(const epc_scene*, const char*, const char*, const epc_law**);
     /* new entries go here, below a comment naming the version that adds them */
 } epc_api;
 

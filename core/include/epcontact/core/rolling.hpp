@@ -32,7 +32,8 @@ struct RollingResistance {
             (void)offset;
             (void)normal;
             const double magnitude = roll.norm();
-            return magnitude > 0.0 ? Vec3(-limit / magnitude * roll) : Vec3::Zero();
+            // No torque without a compressive normal force (a pulling dashpot gives no rolling resistance).
+            return magnitude > 0.0 && normal_force > 0.0 ? Vec3(-limit / magnitude * roll) : Vec3::Zero();
         } else {
             Vec3 torque(s[offset], s[offset + 1], s[offset + 2]);
             if (normal_force <= 0.0) {
