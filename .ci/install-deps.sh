@@ -10,6 +10,8 @@ packages=(
   pybind11-dev python3-pybind11
   valgrind abi-compliance-checker abi-dumper
   calculix-ccx
+  liggghts
+  lammps liblammps-dev openmpi-bin libopenmpi-dev
   ${EPC_EXTRA_PACKAGES:-}
 )
 missing=()
