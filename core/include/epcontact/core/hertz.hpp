@@ -17,15 +17,20 @@ inline double hertz_constant(double effective_modulus, double radius) {
 }
 
 // The Hertz response at overlap δ > 0 (measured from where the elastic curve starts) for a curvature radius R.
+// Written around a = √(R δ) so that one square root serves force, stiffness and contact radius:
+// F = (4/3) E* a δ, dF/dδ = 2 E* a.
 inline NormalResponse hertz_response(double effective_modulus, double radius, double overlap, Branch branch) {
-    const double root = std::sqrt(overlap);
-    const double k = hertz_constant(effective_modulus, radius);
     NormalResponse r;
-    r.force = k * overlap * root;
-    r.stiffness = 1.5 * k * root;
     r.contact_radius = std::sqrt(radius * overlap);
+    r.force = (4.0 / 3.0) * effective_modulus * r.contact_radius * overlap;
+    r.stiffness = 2.0 * effective_modulus * r.contact_radius;
     r.branch = branch;
     return r;
+}
+
+// The Hertz force alone (e.g. the elastic force a law would carry at its maximum overlap).
+inline double hertz_force(double effective_modulus, double radius, double overlap) {
+    return hertz_response(effective_modulus, radius, overlap, Branch::elastic).force;
 }
 
 struct Hertz {

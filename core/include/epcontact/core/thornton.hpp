@@ -75,8 +75,7 @@ struct Thornton {
         const double dmax = s[max_overlap], fmax = s[max_force];
         if (dmax <= p.yield_ratio * effective_radius)
             return hertz_response(p.pair.effective_modulus, effective_radius, overlap, Branch::elastic);
-        const double hertz_force_at_max = hertz_constant(p.pair.effective_modulus, effective_radius) * dmax * std::sqrt(dmax);
-        const double unloading_radius = effective_radius * hertz_force_at_max / fmax;
+        const double unloading_radius = effective_radius * hertz_force(p.pair.effective_modulus, effective_radius, dmax) / fmax;
         const double elastic_recovery = std::cbrt(fmax / hertz_constant(p.pair.effective_modulus, unloading_radius));
         const double residual_overlap = dmax - elastic_recovery * elastic_recovery;
         if (overlap <= residual_overlap) return NormalResponse{};
