@@ -8,7 +8,7 @@ packages=(
   python3 python3-dev python3-venv python3-pip python3-numpy python3-scipy python3-pytest
   python3-matplotlib python3-build python3-wheel python3-setuptools python3-hypothesis
   pybind11-dev python3-pybind11
-  valgrind abi-compliance-checker abi-dumper
+  valgrind abi-compliance-checker abi-dumper universal-ctags
   calculix-ccx
   liggghts
   lammps liblammps-dev openmpi-bin libopenmpi-dev

@@ -54,9 +54,10 @@ extern "C" int32_t epc_get_api(int32_t abi_version, const epc_api** table) {
     if (table) *table = nullptr;
     return epcontact::capi::guarded([&] {
         epcontact::capi::require_pointer(table, "table");
-        if (abi_version < 1 || abi_version > EPC_ABI_VERSION)
+        // One table per ABI major this library keeps; today only the current one.
+        if (abi_version != EPC_ABI_VERSION)
             epcontact::fail(epcontact::Status::abi_version,
-                            "abi_version = " + std::to_string(abi_version) + ": this library serves ABI 1.." +
+                            "abi_version = " + std::to_string(abi_version) + ": this library serves ABI " +
                                 std::to_string(EPC_ABI_VERSION));
         *table = &api_table;
     });

@@ -10,6 +10,9 @@
  *     and NO output or state passed to the call has been modified ("a rejected call leaves state untouched").
  *   - No C++ exception, no C++ type and no `bool` cross this boundary; no varargs; no struct is returned by value.
  *   - Structs passed in start with `struct_size` (set it to sizeof(the struct)); they only ever grow at the end.
+ *     A library accepts every struct_size it ever published (a shorter struct gets defaults for the tail), and an
+ *     *_init function keeps writing the size it was published with: a grown struct gets a new *_init entry
+ *     point, so a caller compiled against an older header is never written past its struct.
  *   - Counts and strides are int64_t. Strides are in elements (doubles), not bytes.
  *
  * Conventions (see README and the models spec): the overlap δ ≥ 0 is the total approach of the two centres;
@@ -72,6 +75,11 @@ EPC_API const char* epc_last_error(void);
  * ------------------------------------------------------------------------------------------------------- */
 #define EPC_LAW_HERTZ 1    /* elastic Hertz (1882) */
 #define EPC_LAW_THORNTON 2 /* Thornton (1997): Hertz, linear plastic, Hertzian unloading on R_un */
+#define EPC_LAW_JACKSON_GREEN 4 /* Jackson & Green (2005) loading; unloading Jackson-Chusoipin-Green or Etsion et al. */
+#define EPC_LAW_BRAKE 5         /* Brake-type four-regime law (structure of Brake 2012, epcontact constants) */
+#define EPC_LAW_KOGUT_ETSION 6  /* Kogut & Etsion (2002) loading fits; unloading Etsion et al. (2005) or Thornton */
+#define EPC_LAW_WALTON_BRAUN 7  /* Walton & Braun (1986) linear hysteretic spring, K_U = K_L/e^2 */
+#define EPC_LAW_LUDING 8        /* Luding (2008) as LIGGGHTS hooke/hysteresis; the one law with opt-in adhesion (F < 0) */
 
 /* Second body of the pair. */
 #define EPC_BODY_SPHERE 1     /* a deformable sphere with material2 */
@@ -327,8 +335,8 @@ EPC_API int32_t epc_scene_law(const epc_scene* scene, const char* material1, con
  * Function table for dlopen users: resolve the one symbol `epc_get_api`, ask for the ABI version you were
  * compiled against, and call everything through the table. The table is append-only: entries are only ever
  * added at the end, each group marked with the library version that added it, so a table of a newer library
- * serves older callers. Asking for an ABI version the library cannot serve (≤ 0 or > epc_abi_version())
- * returns EPC_ERR_ABI_VERSION and sets *table = NULL.
+ * serves older callers of the same ABI. The library serves exactly the ABI versions it keeps a table for (this
+ * one: EPC_ABI_VERSION only); asking for any other returns EPC_ERR_ABI_VERSION and sets *table = NULL.
  * ------------------------------------------------------------------------------------------------------- */
 typedef struct epc_api {
     int64_t struct_size; /* sizeof the table as this library built it: entries past your sizeof are newer */
