@@ -1,0 +1,62 @@
+# The raw Fortran layer mirrors the C header completely: every integer #define EPC_* of epcontact.h is a
+# PARAMETER of the same value in epcontact_c.f90 (EPC_ABI_VERSION is EPC_ABI_VERSION_NUMBER there: Fortran names
+# are case-insensitive and the function epc_abi_version keeps its name), every EPC_API function has a
+# bind(C, name="...") interface, and every struct has a bind(C) type. The F77 include file has the same values,
+# and the friendly module (FRIENDLY) re-exports every constant.
+# Usage: cmake -DHEADER=... -DFORTRAN=... -DF77_INCLUDE=... -DFRIENDLY=... -P check_header_mirror.cmake
+file(READ "${HEADER}" header)
+file(READ "${FORTRAN}" fortran)
+file(READ "${FRIENDLY}" friendly)
+file(READ "${F77_INCLUDE}" f77)
+string(TOLOWER "${fortran}" fortran_lower)
+set(failures 0)
+
+string(REGEX MATCHALL "#define EPC_[A-Z0-9_]+ \\(?-?[0-9]+\\)?" defines "${header}")
+foreach(define IN LISTS defines)
+  string(REGEX REPLACE "#define (EPC_[A-Z0-9_]+) \\(?(-?[0-9]+)\\)?" "\\1;\\2" pair "${define}")
+  list(GET pair 0 name)
+  list(GET pair 1 value)
+  set(fortran_name ${name})
+  if(name STREQUAL "EPC_ABI_VERSION")
+    set(fortran_name EPC_ABI_VERSION_NUMBER)
+  endif()
+  if(NOT fortran MATCHES "parameter, public :: ${fortran_name} = ${value}\n")
+    message(SEND_ERROR "epcontact_c.f90 lacks `${fortran_name} = ${value}` (header: ${define})")
+    math(EXPR failures "${failures} + 1")
+  endif()
+  if(NOT friendly MATCHES "public ::[^\n]*[ ,]${fortran_name} *(,|\n)")
+    message(SEND_ERROR "epcontact.f90 does not re-export ${fortran_name} in a public statement")
+    math(EXPR failures "${failures} + 1")
+  endif()
+  # The F77 include carries the status codes, law ids, bodies and branches.
+  if(name MATCHES "^EPC_(OK|ERR_|LAW_|BODY_|BRANCH_)" AND NOT f77 MATCHES "PARAMETER \\(${name} = ${value}\\)")
+    message(SEND_ERROR "epcontact_f77.inc lacks `PARAMETER (${name} = ${value})`")
+    math(EXPR failures "${failures} + 1")
+  endif()
+endforeach()
+
+string(REGEX MATCHALL "EPC_API [^;]*[ *](epc_[a-z0-9_]+)\\(" functions "${header}")
+foreach(function IN LISTS functions)
+  string(REGEX REPLACE ".*[ *](epc_[a-z0-9_]+)\\($" "\\1" name "${function}")
+  if(NOT fortran_lower MATCHES "bind\\(c, name=\"${name}\"\\)")
+    message(SEND_ERROR "epcontact_c.f90 has no bind(C, name=\"${name}\") interface")
+    math(EXPR failures "${failures} + 1")
+  endif()
+endforeach()
+
+string(REGEX MATCHALL "typedef struct (epc_[a-z0-9_]+) {" structs "${header}")
+foreach(struct IN LISTS structs)
+  string(REGEX REPLACE "typedef struct (epc_[a-z0-9_]+) {" "\\1" name "${struct}")
+  if(NOT fortran_lower MATCHES "type, bind\\(c\\), public :: ${name}\n")
+    message(SEND_ERROR "epcontact_c.f90 has no bind(C) type ${name}")
+    math(EXPR failures "${failures} + 1")
+  endif()
+endforeach()
+
+list(LENGTH defines n_defines)
+list(LENGTH functions n_functions)
+list(LENGTH structs n_structs)
+if(failures GREATER 0)
+  message(FATAL_ERROR "${failures} mismatches between epcontact.h and the Fortran mirror")
+endif()
+message(STATUS "Fortran mirror complete: ${n_defines} constants, ${n_functions} functions, ${n_structs} structs")
