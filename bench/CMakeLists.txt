@@ -1,0 +1,27 @@
+# Benchmarks (issues 8 and 9): Google Benchmark binaries over the public C ABI (linked against the shared library,
+# as a host links it), and the accuracy-versus-cost report (accuracy_vs_cost.py, README.md in this folder).
+# Joins the build from the top-level CMakeLists.txt:
+#   option(EPC_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
+#   if(EPC_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+#     add_subdirectory(bench)   # before tests/, whose tests/bench runs these binaries
+#   endif()
+find_package(benchmark REQUIRED)
+
+add_library(epc_bench_support STATIC
+  catalogue.cpp
+  history.cpp
+  effect_inputs.cpp
+  batch_driver.cpp
+  bandwidth_bound.cpp
+  fixtures.cpp
+  bench_common.cpp
+  options.cpp
+)
+target_link_libraries(epc_bench_support PUBLIC epcontact benchmark::benchmark)
+target_compile_options(epc_bench_support PRIVATE -Wall -Wextra)
+
+foreach(_bench laws effects)
+  add_executable(epc_bench_${_bench} bench_${_bench}.cpp)
+  target_link_libraries(epc_bench_${_bench} PRIVATE epc_bench_support)
+  target_compile_options(epc_bench_${_bench} PRIVATE -Wall -Wextra)
+endforeach()

@@ -1,0 +1,37 @@
+"""accuracy_vs_cost.py end to end on the smoke benchmark JSON (no timing is checked): with the FEM data present,
+and with none ("no FEM data" said clearly)."""
+import os
+
+import accuracy_vs_cost
+import epc_ctypes
+
+LIBRARY = os.environ["EPCONTACT_LIBRARY"]
+JSON = ["--laws-json", os.environ["EPC_BENCH_LAWS_JSON"], "--effects-json", os.environ["EPC_BENCH_EFFECTS_JSON"]]
+
+
+def run(tmp_path, fem_dir):
+    out = tmp_path / "report"
+    assert accuracy_vs_cost.main(["--library", LIBRARY, "--out", str(out), "--fem-dir", str(fem_dir),
+                                  "--reference-size", "500", "--repetitions", "1"] + JSON) == 0
+    for name in ("accuracy_vs_cost.png", "restitution.png"):
+        assert (out / name).stat().st_size > 1000
+    return (out / "accuracy_vs_cost.md").read_text()
+
+
+def test_report_names_every_law_and_path(tmp_path):
+    fem_dir = os.environ["EPC_FEM_DATA"]
+    text = run(tmp_path, fem_dir)
+    for _, law, _ in epc_ctypes.Library(LIBRARY).catalogue():
+        assert f"| {law} | batch |" in text and f"| {law} | handle |" in text
+    assert "Cost of the effects" in text and "thornton_with_unused_arrays" in text
+    assert "Which law is cheapest for a given tolerance" in text
+    has_csv = os.path.isdir(fem_dir) and any(n.endswith(".csv") for n in os.listdir(fem_dir))
+    assert ("no FEM data" in text) != has_csv
+
+
+def test_report_without_fem_data_says_so(tmp_path):
+    empty = tmp_path / "no_fem"
+    empty.mkdir()
+    text = run(tmp_path, empty)
+    assert "**no FEM data**" in text
+    assert "cannot be answered: no FEM data" in text

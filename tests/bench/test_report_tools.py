@@ -1,0 +1,138 @@
+"""The report's tools against closed forms, through the compiled laws (models spec: Hertz, Thornton and its
+restitution oracle). A synthetic "FEM" case is written from the closed form, so a law that is that closed form must
+show zero error, and the energy-based restitution must match the oracle."""
+import math
+
+import numpy as np
+import pytest
+
+import cost
+import fem_cases
+import force_errors
+import report
+import restitution
+
+E, NU, SIGMA_Y, R = 200e9, 0.3, 1e9, 1e-3
+E_STAR = E / (1 - NU ** 2)                        # rigid flat
+P_Y = 1.295 * math.exp(0.736 * NU) * SIGMA_Y      # project default A_y(nu)
+DELTA_Y = R * (math.pi * P_Y / (2 * E_STAR)) ** 2
+K = 4 / 3 * E_STAR * math.sqrt(R)
+F_Y = K * DELTA_Y ** 1.5
+LAW_HERTZ, LAW_THORNTON = 1, 2
+
+
+def thornton_loading(d):
+    return np.where(d <= DELTA_Y, K * np.maximum(d, 0) ** 1.5, F_Y + math.pi * P_Y * R * (d - DELTA_Y))
+
+
+def thornton_unloading(d, d_max):
+    f_max = float(thornton_loading(np.array(d_max)))
+    r_un = R * K * d_max ** 1.5 / f_max
+    k_un = 4 / 3 * E_STAR * math.sqrt(r_un)
+    d_min = d_max - (f_max / k_un) ** (2 / 3)
+    return k_un * np.maximum(d - d_min, 0) ** 1.5, d_min
+
+
+def thornton_e(d_max):
+    x = (d_max - DELTA_Y) / DELTA_Y
+    v2 = 1 + 2.5 * x + 15 / 8 * x ** 2
+    return math.sqrt((1 + 1.5 * x) ** 2 / (math.sqrt(1 + x) * v2))
+
+
+def write_case(tmp_path, elastic=False, name="synthetic"):
+    """Load to 20 delta_y, unload to 0, reload to 20, load to 50, unload to 0 (closed-form forces)."""
+    y = DELTA_Y
+    pieces = [("loading", np.linspace(y / 50, 20 * y, 300)), ("unloading", np.linspace(20 * y, 0, 300)[1:]),
+              ("reloading", np.linspace(0, 20 * y, 300)[1:]), ("loading", np.linspace(20 * y, 50 * y, 300)[1:]),
+              ("unloading", np.linspace(50 * y, 0, 600)[1:])]
+    rows, d_max = [], 0.0
+    for phase, ds in pieces:
+        for d in ds:
+            if elastic:
+                f = K * max(d, 0) ** 1.5
+            elif d >= d_max:
+                d_max, f = d, float(thornton_loading(np.array(d)))
+            else:
+                f = float(thornton_unloading(np.array(d), d_max)[0])
+            rows.append(f"{d:.17g},{f:.17g},{phase}")
+    path = tmp_path / f"{name}.csv"
+    path.write_text(f"# tag: {name}\n# role: holdout\n# E_Pa: {E}\n# nu: {NU}\n# sigma_y_Pa: {SIGMA_Y}\n# R_m: {R}\n"
+                    f"# delta_y_m: {DELTA_Y!r}\noverlap_m,force_N,phase,cycle\n" +
+                    "\n".join(r + ",0" for r in rows) + "\n")
+    return fem_cases.FemCase(str(path))
+
+
+def test_reader_takes_header_and_phases(tmp_path):
+    case = write_case(tmp_path)
+    assert (case.E, case.nu, case.sigma_y, case.R, case.delta_y) == (E, NU, SIGMA_Y, R, DELTA_Y)
+    assert case.role == "holdout" and case.name == "synthetic"
+    assert [s[0] for s in case.segments()] == ["loading", "unloading", "reloading", "loading", "unloading"]
+
+
+def test_reader_rejects_a_file_without_material(tmp_path):
+    (tmp_path / "bad.csv").write_text("# R_m: 0.001\noverlap_m,force_N,phase\n1e-9,1e-3,loading\n")
+    cases, problems = fem_cases.load_cases(str(tmp_path))
+    assert cases == [] and len(problems) == 1 and "E" in problems[0]
+
+
+def test_residual_overlap_is_exact_on_a_hertzian_tail():
+    d_r = 3e-7
+    d = np.linspace(1e-6, 0, 101)
+    f = 5e9 * np.maximum(d - d_r, 0) ** 1.5
+    assert fem_cases.residual_overlap(d, f, f.max()) == pytest.approx(d_r, rel=1e-9)
+    assert fem_cases.residual_overlap(d, 5e9 * d ** 1.5 + 1.0, 1.0) is None  # never reaches zero
+
+
+def test_thornton_law_matches_its_closed_form_case(library, tmp_path):
+    case = write_case(tmp_path)
+    law = library.law(LAW_THORNTON, E, NU, SIGMA_Y)
+    r = force_errors.force_errors(law, case)
+    for key in ("loading_max", "unloading_max", "reloading_max", "cycle_rms"):
+        assert r[key] < 1e-9, key
+    assert len(r["residuals"]) == 2
+    for event, d_max in zip(r["residuals"], (20 * DELTA_Y, 50 * DELTA_Y)):
+        assert event["fem"] * DELTA_Y == pytest.approx(thornton_unloading(np.array(d_max), d_max)[1], rel=1e-6)
+    assert r["residual_max"] < 1e-6
+
+
+def test_hertz_law_shows_its_plastic_error(library, tmp_path):
+    case = write_case(tmp_path)
+    r = force_errors.force_errors(library.law(LAW_HERTZ, E, NU, SIGMA_Y), case)
+    # at 50 delta_y Thornton's force is F_y (1 + 1.5 x)... Hertz's is 50^1.5 F_y: compare at the deepest loading row
+    d = 50 * DELTA_Y
+    expected = abs(K * d ** 1.5 - float(thornton_loading(np.array(d)))) / float(thornton_loading(np.array(d)))
+    assert r["loading_max"] == pytest.approx(expected, rel=1e-6)
+    assert r["residual_max"] == pytest.approx(1.0, abs=1e-3)  # Hertz leaves no residual overlap
+
+
+def test_fem_restitution_matches_the_thornton_oracle(library, tmp_path):
+    case = write_case(tmp_path)
+    events = restitution.fem_events(case)
+    assert [e["max_overlap"] / DELTA_Y for e in events] == pytest.approx([20, 50])
+    for ev in events:
+        assert ev["e"] == pytest.approx(thornton_e(ev["max_overlap"]), rel=2e-3)
+    law = library.law(LAW_THORNTON, E, NU, SIGMA_Y)
+    for row, ev in zip(restitution.law_against_events(law, case, events), events):
+        oracle = thornton_e(ev["max_overlap"])
+        assert row["e_quasi_static"] == pytest.approx(oracle, rel=1e-4)
+        assert row["e_impact"] == pytest.approx(oracle, rel=3e-3)
+
+
+def test_elastic_case_gives_unit_restitution_and_time_step_study(library, tmp_path):
+    case = write_case(tmp_path, elastic=True, name="elastic")
+    law = library.law(LAW_HERTZ, E, NU, SIGMA_Y)
+    assert force_errors.force_errors(law, case)["cycle_rms"] < 1e-9
+    assert restitution.quasi_static_e(law, R, 50 * DELTA_Y) == pytest.approx(1.0, abs=1e-6)
+    study = restitution.time_step_study(law, R, case.mass(), 1.0)
+    assert [n for n, _ in study] == list(restitution.STEPS_PER_CONTACT)
+    assert all(abs(e - 1.0) < 2e-2 for _, e in study)
+
+
+def test_ratio_interval_and_pareto_front():
+    a = [10.0, 11.0, 9.0, 10.5, 9.5]
+    value, low, high = cost.ratio(a, a)
+    assert value == 1.0 and low <= 1.0 <= high
+    value, low, high = cost.ratio([2 * x for x in a], a)
+    assert value == pytest.approx(2.0) and low > 1.5
+    points = [(1, 10), (2, 5), (3, 7), (4, 1), (5, 1)]  # (cost, error): (3, 7) and (5, 1) are dominated
+    assert report.pareto(points) == [0, 1, 3]
