@@ -79,7 +79,7 @@ def build_mesh(R, ay, L, n=6, core_fac=0.8, blend=4, qfac=1.0):
 
     def circ(k):
         phi = (math.pi / 2) * k / (4 * n)
-        return (c * math.cos(phi), c * math.sin(phi))
+        return (math.sqrt(2.0) * c * math.cos(phi), math.sqrt(2.0) * c * math.sin(phi))
 
     q = 1.0 + qfac * (math.pi / 2) / (2 * n)
     nring = int(math.ceil(math.log(L / c) / math.log(q)))
@@ -150,7 +150,7 @@ def build_mesh(R, ay, L, n=6, core_fac=0.8, blend=4, qfac=1.0):
 
 
 def deck(mat, path, L=0.5, n=6, core_fac=0.8, k_fac=100.0, nlgeom=False, incr=None,
-         blend=4, qfac=1.0, flat_extra=1.15, plastic=True):
+         blend=4, qfac=1.0, flat_extra=1.15, plastic=True, c0_fac=0.05):
     """path: list of (U_target, n_incr) segments of the remote-arc displacement U (mm, >0 pressing).
     Returns (inp_text, info)."""
     R, E, nu, sy = mat['R'], mat['E'], mat['nu'], mat['sy']
@@ -217,7 +217,7 @@ def deck(mat, path, L=0.5, n=6, core_fac=0.8, k_fac=100.0, nlgeom=False, incr=No
     K = k_fac * E / M['h0']
     lines.append('*SURFACE INTERACTION, NAME=IFLAT')
     lines.append('*SURFACE BEHAVIOR, PRESSURE-OVERCLOSURE=LINEAR')
-    lines.append('%.10g, 1e-9, %.6g' % (K, 0.05 * M['h0']))
+    lines.append('%.10g, 1e-9, %.6g' % (K, c0_fac * R))
     lines.append('*CONTACT PAIR, INTERACTION=IFLAT, TYPE=SURFACE TO SURFACE')
     lines.append('SSPH, SFLAT')
     lines.append('*BOUNDARY')

@@ -73,3 +73,13 @@ def ccx_completed(workdir, name='job'):
         return False
     txt = open(p).read()
     return 'Job finished' in txt
+
+
+def logged_time(workdir, name='job'):
+    """Wall time recorded by a previous run (seconds), from the ccx log ('Total CalculiX Time')."""
+    try:
+        txt = open(os.path.join(workdir, name + '.log')).read()
+        m = re.findall(r'Total CalculiX Time:\s*([\d.Ee+-]+)', txt)
+        return float(m[-1]) if m else float('nan')
+    except OSError:
+        return float('nan')
