@@ -136,6 +136,11 @@ TEST_F(ThorntonContact, ImpossibleStatesAreRejected) {
         expect_error(epc_contact_set_state(contact.get(), s.data(), 2), EPC_ERR_INVALID_STATE, {"max_overlap_m"});
         EXPECT_EQ(state(), before);
     }
+    // An underflowed Hertz force at a denormal maximum is a state an update can produce: accepted.
+    const std::vector<double> denormal = {1e-300, 0.0};
+    EXPECT_EQ(epc_contact_set_state(contact.get(), denormal.data(), 2), EPC_OK) << epc_last_error();
+    EXPECT_EQ(state(), denormal);
+    ASSERT_EQ(epc_contact_set_state(contact.get(), before.data(), 2), EPC_OK);
     expect_error(epc_contact_set_state(contact.get(), before.data(), 3), EPC_ERR_CAPACITY, {"count", "3"});
     double small[1];
     expect_error(epc_contact_get_state(contact.get(), small, 1), EPC_ERR_CAPACITY, {"capacity", "1"});

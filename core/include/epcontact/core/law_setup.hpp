@@ -11,7 +11,15 @@
 namespace epcontact {
 
 // Stable law ids: the C ABI's EPC_LAW_* numbers.
-enum class LawId : std::int32_t { hertz = 1, thornton = 2 };
+enum class LawId : std::int32_t {
+    hertz = 1,
+    thornton = 2,
+    jackson_green = 4,
+    brake = 5,
+    kogut_etsion = 6,
+    walton_braun = 7,
+    luding = 8,
+};
 
 constexpr int max_law_parameters = 8;
 

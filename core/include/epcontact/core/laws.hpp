@@ -11,9 +11,14 @@
 #include "epcontact/core/composite.hpp"
 #include "epcontact/core/effects.hpp"
 #include "epcontact/core/error.hpp"
+#include "epcontact/core/brake.hpp"
 #include "epcontact/core/hertz.hpp"
+#include "epcontact/core/jackson_green.hpp"
+#include "epcontact/core/kogut_etsion.hpp"
 #include "epcontact/core/law_setup.hpp"
+#include "epcontact/core/luding.hpp"
 #include "epcontact/core/thornton.hpp"
+#include "epcontact/core/walton_braun.hpp"
 
 namespace epcontact {
 
@@ -23,12 +28,17 @@ struct LawList {
     static constexpr int size = sizeof...(Laws);
 };
 
-using AllLaws = LawList<Hertz, Thornton>;
+using AllLaws = LawList<Hertz, Thornton, JacksonGreen, Brake, KogutEtsion, WaltonBraun, Luding>;
 
 template <class Law>
 constexpr LawId law_id();
 template <> constexpr LawId law_id<Hertz>() { return LawId::hertz; }
 template <> constexpr LawId law_id<Thornton>() { return LawId::thornton; }
+template <> constexpr LawId law_id<JacksonGreen>() { return LawId::jackson_green; }
+template <> constexpr LawId law_id<Brake>() { return LawId::brake; }
+template <> constexpr LawId law_id<KogutEtsion>() { return LawId::kogut_etsion; }
+template <> constexpr LawId law_id<WaltonBraun>() { return LawId::walton_braun; }
+template <> constexpr LawId law_id<Luding>() { return LawId::luding; }
 
 // Calls f(Law{}) for the law with this id; throws unknown_law if there is none.
 template <class F, class... Laws>

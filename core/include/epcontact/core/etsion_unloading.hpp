@@ -1,0 +1,36 @@
+// Etsion, Kligerman & Kadin (2005), Int. J. Solids Struct., unloading of an elastic–plastic loaded sphere
+// [unverified: spec "Unloading laws usable with Jackson–Green"; constants not checked against the paper]:
+//   F/F_max = ((δ − δ_res)/(δ_max − δ_res))^n,   n = 1.5 (δ_max/δ_c)^{−0.0331},
+//   δ_res/δ_max = [1 − (δ_max/δ_c)^{−0.28}] [1 − (δ_max/δ_c)^{−0.69}],   fitted for 1 < δ_max/δ_c ≤ 110.
+// Used by jackson_green (option) and kogut_etsion (default). Two changes, both stated where the laws use it:
+//   - stability: for 1 < δ_max/δ_c < 1.205 the published exponent is slightly below (3/2)(1 − δ_res/δ_max), which
+//     puts the unloading curve above the (Hertzian) loading curve just below the turning point, so a small
+//     unload–reload loop would return more work than it took. There n is raised to that bound (a change of at most
+//     0.15 % in n; see unloading_curve.hpp for the condition).
+//   - beyond the fitted range (δ_max/δ_c > 110): δ_res/δ_max keeps following the formula (it tends to 1, the fully
+//     plastic trend), and n is held at its value at 110 (1.284), so that n ≥ 1 and the unloading stiffness stays
+//     finite at the opening point (the formula's n would fall below 1 past δ_max/δ_c ≈ 2·10^5).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "epcontact/core/unloading_curve.hpp"
+
+namespace epcontact {
+
+struct EtsionUnloading {
+    double residual_ratio = 0.0; // δ_res/δ_max
+    double exponent = 1.5;       // n
+};
+
+// x = δ_max/δ_c > 1.
+inline EtsionUnloading etsion_unloading(double x) {
+    EtsionUnloading u;
+    u.residual_ratio = (1.0 - std::pow(x, -0.28)) * (1.0 - std::pow(x, -0.69));
+    const double published = 1.5 * std::pow(std::min(x, 110.0), -0.0331);
+    u.exponent = std::max(published, minimum_stable_exponent(u.residual_ratio));
+    return u;
+}
+
+}  // namespace epcontact

@@ -1,0 +1,94 @@
+// Joining two published loading fits continuously. Piecewise fits from FEM (Jackson–Green at 1.9 δ_c,
+// Kogut–Etsion at 1, 6 and 110 ω_c) do not meet exactly where their authors switch from one to the next: the raw
+// force jumps by a few per cent, which a DEM time integrator feels as an impulse and which breaks energy balance.
+// A junction replaces the jump by one of two joins, chosen once at law creation from the sign of the jump:
+//
+//   - the right piece starts ABOVE the left one (upward jump): keep the left piece past the published switch until
+//     the two curves cross, and switch there. Both pieces stay exactly as published; only the switch point moves.
+//     A smooth blend cannot be used here: climbing the gap makes the curve locally steeper than either piece
+//     (F/δ^{3/2} would rise), and an elastic unloading curve of Hertz form would then lie ABOVE the loading curve
+//     just below the turning point, so a small unload–reload loop would create energy.
+//   - the right piece starts BELOW the left one (downward jump): blend the logarithms of the two pieces with a C¹
+//     smoothstep over x ∈ [x_j, x_j e^W], ln f = (1−s) ln f_a + s ln f_b, s = 3t² − 2t³, t = ln(x/x_j)/W.
+//     Outside the window both pieces are exactly as published; force and slope are continuous at both ends. The
+//     width W = max(ln 1.25, 3 |ln(f_b/f_a)|) keeps d ln f/d ln x ≥ min(slope exponents) − 1/2 > 0 (monotone),
+//     given pieces whose log–log slope is ≥ 1 near the junction (true for every fit used here).
+// Either way the joined curve never rises faster than its steeper piece, so F/δ^{3/2} stays non-increasing when the
+// pieces have it (the property the energy argument of unloading_curve.hpp needs).
+//
+// Curves are in normalised units: x = δ/δ_ref, f = F/F_ref, with FitValue{f, df/dx}.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "epcontact/core/error.hpp"
+
+namespace epcontact {
+
+struct FitValue {
+    double value = 0.0; // f
+    double slope = 0.0; // df/dx
+};
+
+// f = c x^p, a power-law fit.
+inline FitValue power_fit(double coefficient, double exponent, double x) {
+    const double f = coefficient * std::pow(x, exponent);
+    return FitValue{f, exponent * f / x};
+}
+
+struct FitJunction {
+    double published = 0.0;  // x_j, where the source switches pieces
+    double end = 0.0;        // left piece for x < end (crossing), or the blend window's right end
+    double blend_width = 0.0; // W > 0: blend on [published, end]; 0: switch at `end`
+    double raw_jump = 0.0;   // f_b(x_j)/f_a(x_j) − 1, for the record (tests and docs quote it)
+};
+
+// Builds the junction of pieces a (left) and b (right) at x_j. Throws Status::internal if an upward jump finds no
+// crossing within 10^6 x_j (the fits used here always cross: their ratio f_b/f_a decreases monotonically).
+template <class Left, class Right>
+FitJunction join_fits(double published, Left a, Right b, const char* what) {
+    FitJunction j;
+    j.published = published;
+    const double fa = a(published).value, fb = b(published).value;
+    j.raw_jump = fb / fa - 1.0;
+    if (fb <= fa) {
+        const double width = std::fmax(std::log(1.25), 3.0 * std::fabs(std::log(fb / fa)));
+        j.blend_width = fb == fa ? 0.0 : width;
+        j.end = fb == fa ? published : published * std::exp(width);
+        return j;
+    }
+    auto above = [&](double x) { return b(x).value > a(x).value; };
+    double lo = published, hi = 2.0 * published;
+    while (above(hi)) {
+        lo = hi;
+        hi *= 2.0;
+        if (hi > 1e6 * published)
+            fail(Status::internal, std::string(what) + ": the fits do not cross above x = " + format_value(published));
+    }
+    for (int i = 0; i < 200 && hi - lo > 4.0 * (hi * 2.220446049250313e-16); ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (above(mid) ? lo : hi) = mid;
+    }
+    j.end = hi; // b(end) <= a(end), and a(x) < b(x) one ulp-scale step below: the switch is continuous
+    return j;
+}
+
+// The joined curve at x (any x > 0: left of the junction it is a, right of it b).
+template <class Left, class Right>
+FitValue evaluate_junction(const FitJunction& j, double x, Left a, Right b) {
+    if (j.blend_width == 0.0) return x < j.end ? a(x) : b(x);
+    if (x <= j.published) return a(x);
+    if (x >= j.end) return b(x);
+    const double t = std::log(x / j.published) / j.blend_width;
+    const double s = t * t * (3.0 - 2.0 * t);
+    const double ds_dx = 6.0 * t * (1.0 - t) / (x * j.blend_width);
+    const FitValue fa = a(x), fb = b(x);
+    const double log_ratio = std::log(fb.value / fa.value);
+    FitValue r;
+    r.value = std::exp((1.0 - s) * std::log(fa.value) + s * std::log(fb.value));
+    r.slope = r.value * ((1.0 - s) * fa.slope / fa.value + s * fb.slope / fb.value + ds_dx * log_ratio);
+    return r;
+}
+
+}  // namespace epcontact

@@ -1,0 +1,176 @@
+// Jackson & Green (2005), J. Tribol., "A finite element study of elasto-plastic hemispherical contact against a
+// rigid flat": an empirical loading fit to FEM of a deformable sphere on a rigid flat; with a choice of two unloading
+// laws from the literature. Equations as in the spec (models.md, "Jackson & Green (2005) loading" and "Unloading
+// laws usable with Jackson–Green"); tags there: [verified] unless marked [unverified] here.
+//
+// Loading, with δ_c the critical interference and x = δ/δ_c:
+//   δ_c = (π C σ_y / (2E'))² R,  P_c = (4/3)(R/E')² (C π σ_y/2)³,  C = 1.295 exp(0.736 ν)
+//   x < 1.9:  Hertz, P = (4/3) E' √R δ^{3/2}
+//   x ≥ 1.9:  P/P_c = exp(−¼ x^{5/12}) x^{3/2} + (4 H_G/(C σ_y)) [1 − exp(−x^{5/9}/25)] x
+//   H_G/σ_y = 2.84 [1 − exp(−0.82 (a/R)^{−0.7})]    — the original JG (2005) hardness form [unverified; the same
+//             expression appears in an independent public implementation]. Chosen over the later variant
+//             2.84 − 0.92 [1 − cos(π a/R)] because this law is JG (2005) as published, not a later revision.
+//   a = √(R δ) (x/1.9)^{B/2},  B = 0.14 exp(23 σ_y/E')   (JG's contact radius fit; also the reported radius)
+//
+// Mapping our pair (E*, R*, σ_y, ν) onto the fit. The fit's deformable sphere is the body that yields first
+// (yielding_body.hpp): σ_y and ν are its own, C is its yield-pressure factor A_y (so C σ_y = p_y and δ_c is the
+// project's δ_y), and E' is its own plane-strain modulus E/(1−ν²). With λ = E'/E* the pair is mapped onto the fit's
+// sphere of radius R = λR* at interference δ/λ: the Hertz part, δ/δ_c and P_c are then independent of λ (they are
+// exactly our Hertz law, δ_y and F_y), and λ only enters the non-Hertzian terms through σ_y/E' in B and a/R in H_G.
+// This is exact in the two configurations the literature covers: a sphere on a rigid flat (λ = 1, R = R*) and two
+// identical spheres (λ = 2: each sphere, radius 2R* = R, presses the frictionless symmetry plane with half the
+// approach, spec "Conventions"). For other pairs it interpolates; the fit itself does not cover them. (Using
+// R = R*, E' = E* for identical steel spheres instead would lower the force by 0.3 % at x = 10 and by 7 % at
+// x = 100, through H_G and B.)
+//
+// Continuity at x = 1.9 (fit_junction.hpp). The published pieces do not meet: P_fit/P_Hertz − 1 at x = 1.9 is
+// +0.47 % for steel (ν = 0.3, E/σ_y = 210), +7.5 % at ν = 0, −3.4 % at ν = 0.499, and −7.1 % at ν = 0.499 with
+// E/σ_y = 10. Above Hertz (upward jump): Hertz continues past 1.9 to the crossing with the fit (x = 2.006 for steel,
+// 4.14 at ν = 0). Below Hertz: a C¹ log blend over [1.9, 1.9 e^W], W ≥ ln 1.25. The fit is used unchanged elsewhere.
+//
+// Unloading and re-loading below the maximum δ_m (x_m = δ_m/δ_c), shape F = F_m s^n (unloading_curve.hpp):
+//   parameter 0, unloading_model:
+//     0 (default) Jackson, Chusoipin & Green (2005), J. Tribol.: n = 3/2 (Hertz on R_p, R_p from force continuity),
+//         δ_res = 1.02 δ_m [1 − ((x_m + 5.9)/6.9)^{−0.54}]. Beyond x_m = 1000 the ratio δ_res/δ_m is held at its
+//         value there (0.951) [choice]: the published expression would pass δ_res = δ_m at x_m ≈ 1.0·10^4.
+//     1 Etsion, Kligerman & Kadin (2005) [unverified], with the two changes in etsion_unloading.hpp.
+//   x_m ≤ 1 (never yielded): Hertz, δ_res = 0. Both laws give δ_res → 0 and n → 3/2 as x_m → 1, so the
+//   unloading curve is continuous in δ_m. The contact opens at δ_res; re-loading retraces the unloading curve up to
+//   δ_m, then the virgin curve resumes.
+// Branches: elastic for δ ≤ δ_c (and below a maximum ≤ δ_c); plastic on virgin loading past δ_c — the force stays
+// Hertzian to 1.9 δ_c but the contact has yielded (δ_res > 0 from there); unloading below a maximum > δ_c.
+//
+// State: the maximum overlap only (F_m and a_m are recomputed from the virgin curve when needed). All zero = fresh.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "epcontact/core/error.hpp"
+#include "epcontact/core/etsion_unloading.hpp"
+#include "epcontact/core/fit_junction.hpp"
+#include "epcontact/core/hertz.hpp"
+#include "epcontact/core/law_parameters.hpp"
+#include "epcontact/core/law_setup.hpp"
+#include "epcontact/core/material.hpp"
+#include "epcontact/core/response.hpp"
+#include "epcontact/core/unloading_curve.hpp"
+#include "epcontact/core/yielding_body.hpp"
+
+namespace epcontact {
+
+struct JacksonGreen {
+    static constexpr const char* name = "jackson_green";
+    static constexpr const char* source =
+        "Jackson & Green (2005) J. Tribol.; unloading: Jackson, Chusoipin & Green (2005) J. Tribol. (default) or "
+        "Etsion, Kligerman & Kadin (2005) Int. J. Solids Struct.";
+    static constexpr bool closed_form = true;
+    static constexpr bool yields = true;
+    static constexpr int state_size = 1;
+    static constexpr std::array<const char*, 1> slot_names{"max_overlap_m"};
+    static constexpr std::array<const char*, 1> parameter_names{"unloading_model"};
+    using State = std::array<double, state_size>;
+    enum Slot { max_overlap = 0 };
+    enum Unloading { jackson_chusoipin_green = 0, etsion_kligerman_kadin = 1 };
+
+    static constexpr double hertz_limit = 1.9;      // δ/δ_c below which the published fit is Hertz
+    static constexpr double residual_cap = 1000.0; // δ_m/δ_c beyond which JCG's δ_res/δ_m is held
+
+    struct Parameters {
+        using law = JacksonGreen;
+        PairProperties pair;
+        double yield_ratio = 0.0;     // δ_c/R* = (π p_y/(2E*))²
+        double pressure_factor = 0.0; // C = p_y/σ_y of the yielding body
+        double exponent_b = 0.0;      // B = 0.14 exp(23 σ_y/E')
+        double radius_scale = 1.0;    // λ = E'/E*: the fit's R = λ R*
+        FitJunction junction;         // Hertz → fit at x = 1.9
+        int unloading = jackson_chusoipin_green;
+    };
+
+    static FitValue hertz_fit(double x) { return FitValue{x * std::sqrt(x), 1.5 * std::sqrt(x)}; }
+
+    // The published fit P/P_c(x) for x > 0, and its derivative.
+    static FitValue published_fit(const Parameters& p, double x) {
+        const double x512 = std::pow(x, 5.0 / 12.0);
+        const double t1 = std::exp(-0.25 * x512) * x * std::sqrt(x);
+        const double dt1 = t1 * (1.5 - 0.25 * (5.0 / 12.0) * x512) / x;
+        // a/R = √(R* δ)(x/1.9)^{B/2} / (λ R*) = √(x δ_c/R*) (x/1.9)^{B/2} / λ
+        const double u = std::sqrt(x * p.yield_ratio) * std::pow(x / hertz_limit, 0.5 * p.exponent_b) / p.radius_scale;
+        const double du = u * 0.5 * (1.0 + p.exponent_b) / x;
+        const double e2 = std::exp(-0.82 * std::pow(u, -0.7));
+        const double hardness = 2.84 * (1.0 - e2); // H_G/σ_y
+        const double dhardness = -2.84 * e2 * (0.82 * 0.7) * std::pow(u, -1.7) * du;
+        const double x59 = std::pow(x, 5.0 / 9.0);
+        const double g = -std::expm1(-x59 / 25.0);
+        const double dg = std::exp(-x59 / 25.0) * (5.0 / 9.0) * x59 / (25.0 * x);
+        const double k = 4.0 / p.pressure_factor;
+        const double t2 = k * hardness * g * x;
+        const double dt2 = k * (dhardness * g * x + hardness * dg * x + hardness * g);
+        return FitValue{t1 + t2, dt1 + dt2};
+    }
+
+    static Parameters make(const LawSetup& setup) {
+        Parameters p;
+        p.pair = pair_properties(setup, yields);
+        const YieldingBody body = yielding_body(setup);
+        p.yield_ratio = yield_overlap_per_radius(p.pair.effective_modulus, p.pair.yield_pressure);
+        p.pressure_factor = body.yield_pressure_factor;
+        p.exponent_b = 0.14 * std::exp(23.0 * body.yield_stress / body.plane_strain_modulus);
+        p.radius_scale = body.plane_strain_modulus / p.pair.effective_modulus;
+        p.unloading = model_choice(setup, name, 0, parameter_names[0], 2,
+                                   "0 (Jackson-Chusoipin-Green 2005) or 1 (Etsion-Kligerman-Kadin 2005)");
+        p.junction = join_fits(hertz_limit, hertz_fit, [&](double x) { return published_fit(p, x); },
+                               "jackson_green: Hertz and the fit at 1.9 delta_c");
+        return p;
+    }
+
+    static void check_state(const Parameters&, double, const State& s) {
+        if (!(std::isfinite(s[max_overlap]) && s[max_overlap] >= 0.0))
+            fail(Status::invalid_state,
+                 "jackson_green state max_overlap_m = " + format_value(s[max_overlap]) + ": must be finite and >= 0");
+    }
+
+    // The virgin loading curve at δ > 0.
+    static NormalResponse loading(const Parameters& p, double effective_radius, double overlap) {
+        const double critical = p.yield_ratio * effective_radius;
+        if (overlap <= critical)
+            return hertz_response(p.pair.effective_modulus, effective_radius, overlap, Branch::elastic);
+        const double x = overlap / critical;
+        const double critical_force = hertz_constant(p.pair.effective_modulus, effective_radius) * critical * std::sqrt(critical);
+        const FitValue f =
+            evaluate_junction(p.junction, x, hertz_fit, [&](double y) { return published_fit(p, y); });
+        NormalResponse r;
+        r.force = critical_force * f.value;
+        r.stiffness = critical_force / critical * f.slope;
+        r.contact_radius = std::sqrt(effective_radius * overlap) *
+                           (x > hertz_limit ? std::pow(x / hertz_limit, 0.5 * p.exponent_b) : 1.0);
+        r.branch = Branch::plastic;
+        return r;
+    }
+
+    // Residual overlap ratio δ_res/δ_m and exponent n of the unloading curve from x_m = δ_m/δ_c > 1.
+    static EtsionUnloading unloading_shape(const Parameters& p, double x) {
+        if (p.unloading == etsion_kligerman_kadin) return etsion_unloading(x);
+        const double capped = std::min(x, residual_cap);
+        return EtsionUnloading{1.02 * (1.0 - std::pow((capped + 5.9) / 6.9, -0.54)), 1.5};
+    }
+
+    static NormalResponse update(const Parameters& p, double effective_radius, double overlap, State& s) {
+        if (!(overlap > 0.0)) return NormalResponse{};
+        if (overlap >= s[max_overlap]) {
+            s[max_overlap] = overlap;
+            return loading(p, effective_radius, overlap);
+        }
+        const double dmax = s[max_overlap];
+        const double xmax = dmax / (p.yield_ratio * effective_radius);
+        if (xmax <= 1.0) return hertz_response(p.pair.effective_modulus, effective_radius, overlap, Branch::elastic);
+        const NormalResponse at_max = loading(p, effective_radius, dmax);
+        const EtsionUnloading shape = unloading_shape(p, xmax);
+        return unloading_response(
+            UnloadingCurve{dmax, at_max.force, at_max.contact_radius, shape.residual_ratio * dmax, shape.exponent},
+            overlap);
+    }
+};
+
+}  // namespace epcontact

@@ -1,0 +1,140 @@
+// Kogut & Etsion (2002), J. Appl. Mech., "Elastic-plastic contact analysis of a sphere and a rigid flat": power-law
+// fits to FEM of the loading, as in the spec (models.md, "Kogut & Etsion (2002) loading fits" [verified, code]):
+//   x = ω/ω_c,  ω_c = (π K H/(2E))² R,  F_c = (4/3) E √R ω_c^{3/2}
+//   x ≤ 1: Hertz;   1 ≤ x ≤ 6: F/F_c = 1.03 x^{1.425};   6 ≤ x ≤ 110: F/F_c = 1.40 x^{1.263};
+//   x > 110: F = 2π R ω H (fully plastic, the truncated-sphere area 2πRω times the hardness).
+// Choices (stated, and checked in tests/laws):
+//   - ω_c is the project's δ_y (p_y = A_y σ_y, A_y = 1.295 exp(0.736 ν) by default) rather than KE's own
+//     K H = (0.454 + 0.41 ν) 2.8 σ_y. The two agree to 0.04 % at ν = 0.3 and within 2 % for ν in [0, 0.5).
+//   - H = 2.8 σ_y (KE's hardness), σ_y of the body that yields first; the fully plastic branch is then
+//     F/F_c = 3 x H/p_y [derived], independent of how the pair is mapped onto the fit (all pieces are functions of x).
+//   - Continuity (fit_junction.hpp). The published pieces jump: +3.0 % at x = 1 and +1.7 % at x = 6 (any material);
+//     at x = 110 the fully plastic line lies 3·110·(2.8/A_y)/(1.40·110^{1.263}) − 1 away from the 6–110 fit:
+//     +7.9 % at ν = 0.3, +35 % at ν = 0, −6.8 % at ν = 0.499 (the sign changes at ν = 0.403). Upward jumps switch
+//     where the pieces cross (x = 1.483, x = 6.649, and x = 147 at ν = 0.3, 340 at ν = 0); downward jumps blend
+//     over [110, 110 e^W].
+//   - Contact radius on loading: the Hertzian √(R* δ) (KE's own area fits are not in the spec).
+// Unloading (KE 2002 has none), parameter 0, unloading_model:
+//   0 (default) Etsion, Kligerman & Kadin (2005), same group and the same normalisation by ω_c
+//       (etsion_unloading.hpp, [unverified] constants, with its two stated changes);
+//   1 Thornton-type: Hertz on R_un = R* F_H(δ_m)/F_m from δ_res = δ_m (1 − F_m/F_H(δ_m)), F_H the Hertz force —
+//       Thornton (1997) Eq. 3 with δ_min from force continuity; algebraically the same as the spec's Brake (2015)
+//       unloading [derived]. Needs F_m ≤ F_H(δ_m), which the loading curve guarantees (F/δ^{3/2} non-increasing).
+//   Below a maximum ≤ ω_c the contact never yielded and unloads along Hertz. Re-loading retraces the unloading curve
+//   up to the maximum; the contact opens at δ_res. State: the maximum overlap (all zero = fresh contact).
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "epcontact/core/error.hpp"
+#include "epcontact/core/etsion_unloading.hpp"
+#include "epcontact/core/fit_junction.hpp"
+#include "epcontact/core/hertz.hpp"
+#include "epcontact/core/law_parameters.hpp"
+#include "epcontact/core/law_setup.hpp"
+#include "epcontact/core/material.hpp"
+#include "epcontact/core/response.hpp"
+#include "epcontact/core/unloading_curve.hpp"
+#include "epcontact/core/yielding_body.hpp"
+
+namespace epcontact {
+
+struct KogutEtsion {
+    static constexpr const char* name = "kogut_etsion";
+    static constexpr const char* source =
+        "Kogut & Etsion (2002) J. Appl. Mech.; unloading: Etsion, Kligerman & Kadin (2005) Int. J. Solids Struct. "
+        "(default) or Thornton (1997)";
+    static constexpr bool closed_form = true;
+    static constexpr bool yields = true;
+    static constexpr int state_size = 1;
+    static constexpr std::array<const char*, 1> slot_names{"max_overlap_m"};
+    static constexpr std::array<const char*, 1> parameter_names{"unloading_model"};
+    using State = std::array<double, state_size>;
+    enum Slot { max_overlap = 0 };
+    enum Unloading { etsion_kligerman_kadin = 0, thornton = 1 };
+    static constexpr double hardness_ratio = 2.8; // H/σ_y
+
+    struct Parameters {
+        using law = KogutEtsion;
+        PairProperties pair;
+        double yield_ratio = 0.0;       // ω_c/R* = (π p_y/(2E*))²
+        double plastic_slope = 0.0;     // 3 H/p_y: the fully plastic branch is f = plastic_slope · x
+        std::array<FitJunction, 3> junctions; // at x = 1, 6, 110
+        int unloading = etsion_kligerman_kadin;
+    };
+
+    static FitValue hertz_fit(double x) { return FitValue{x * std::sqrt(x), 1.5 * std::sqrt(x)}; }
+    static FitValue low_fit(double x) { return power_fit(1.03, 1.425, x); }  // 1 ≤ x ≤ 6
+    static FitValue high_fit(double x) { return power_fit(1.40, 1.263, x); } // 6 ≤ x ≤ 110
+
+    static Parameters make(const LawSetup& setup) {
+        Parameters p;
+        p.pair = pair_properties(setup, yields);
+        const YieldingBody body = yielding_body(setup);
+        p.yield_ratio = yield_overlap_per_radius(p.pair.effective_modulus, p.pair.yield_pressure);
+        p.plastic_slope = 3.0 * hardness_ratio / body.yield_pressure_factor;
+        p.unloading = model_choice(setup, name, 0, parameter_names[0], 2,
+                                   "0 (Etsion-Kligerman-Kadin 2005) or 1 (Thornton-type)");
+        const double slope = p.plastic_slope;
+        auto plastic_fit = [slope](double x) { return FitValue{slope * x, slope}; };
+        p.junctions[0] = join_fits(1.0, hertz_fit, low_fit, "kogut_etsion at x = 1");
+        p.junctions[1] = join_fits(6.0, low_fit, high_fit, "kogut_etsion at x = 6");
+        p.junctions[2] = join_fits(110.0, high_fit, plastic_fit, "kogut_etsion at x = 110");
+        if (!(p.junctions[0].end <= p.junctions[1].published && p.junctions[1].end <= p.junctions[2].published))
+            fail(Status::internal, "kogut_etsion: the junctions of the fits overlap");
+        return p;
+    }
+
+    static void check_state(const Parameters&, double, const State& s) {
+        if (!(std::isfinite(s[max_overlap]) && s[max_overlap] >= 0.0))
+            fail(Status::invalid_state,
+                 "kogut_etsion state max_overlap_m = " + format_value(s[max_overlap]) + ": must be finite and >= 0");
+    }
+
+    // The joined fit F/F_c at x > 0.
+    static FitValue loading_fit(const Parameters& p, double x) {
+        if (x < p.junctions[0].end) return evaluate_junction(p.junctions[0], x, hertz_fit, low_fit);
+        if (x < p.junctions[1].end) return evaluate_junction(p.junctions[1], x, low_fit, high_fit);
+        const double slope = p.plastic_slope;
+        return evaluate_junction(p.junctions[2], x, high_fit, [slope](double y) { return FitValue{slope * y, slope}; });
+    }
+
+    static NormalResponse loading(const Parameters& p, double effective_radius, double overlap) {
+        const double critical = p.yield_ratio * effective_radius;
+        if (overlap <= critical)
+            return hertz_response(p.pair.effective_modulus, effective_radius, overlap, Branch::elastic);
+        const double critical_force = hertz_constant(p.pair.effective_modulus, effective_radius) * critical * std::sqrt(critical);
+        const FitValue f = loading_fit(p, overlap / critical);
+        NormalResponse r;
+        r.force = critical_force * f.value;
+        r.stiffness = critical_force / critical * f.slope;
+        r.contact_radius = std::sqrt(effective_radius * overlap);
+        r.branch = Branch::plastic;
+        return r;
+    }
+
+    static NormalResponse update(const Parameters& p, double effective_radius, double overlap, State& s) {
+        if (!(overlap > 0.0)) return NormalResponse{};
+        if (overlap >= s[max_overlap]) {
+            s[max_overlap] = overlap;
+            return loading(p, effective_radius, overlap);
+        }
+        const double dmax = s[max_overlap];
+        const double xmax = dmax / (p.yield_ratio * effective_radius);
+        if (xmax <= 1.0) return hertz_response(p.pair.effective_modulus, effective_radius, overlap, Branch::elastic);
+        const NormalResponse at_max = loading(p, effective_radius, dmax);
+        UnloadingCurve curve{dmax, at_max.force, at_max.contact_radius, 0.0, 1.5};
+        if (p.unloading == etsion_kligerman_kadin) {
+            const EtsionUnloading shape = etsion_unloading(xmax);
+            curve.residual_overlap = shape.residual_ratio * dmax;
+            curve.exponent = shape.exponent;
+        } else {
+            const double hertz_force = hertz_constant(p.pair.effective_modulus, effective_radius) * dmax * std::sqrt(dmax);
+            curve.residual_overlap = dmax * (1.0 - at_max.force / hertz_force);
+        }
+        return unloading_response(curve, overlap);
+    }
+};
+
+}  // namespace epcontact

@@ -1,0 +1,47 @@
+// The loading stiffness of the linear hysteretic laws (walton_braun, luding): a value given in N/m, the same for
+// every contact; or, by default, the Hertz secant stiffness at the yield overlap of each contact,
+// K = F_y/δ_y = (2π/3) p_y R* [derived from F_y = (4/3)E*√R* δ_y^{3/2}, δ_y = R*(π p_y/(2E*))²], which scales with
+// R* as Hertz does and needs σ_y > 0.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "epcontact/core/error.hpp"
+#include "epcontact/core/law_parameters.hpp"
+#include "epcontact/core/law_setup.hpp"
+
+namespace epcontact {
+
+struct LinearStiffness {
+    double fixed = 0.0;      // N/m
+    double per_radius = 0.0; // N/m per metre of R*
+    double at(double effective_radius) const { return fixed + per_radius * effective_radius; }
+};
+
+// Validates the setup, fills `pair` and returns the loading stiffness from parameters[k] (0 or absent: the default
+// above). pair.yield_pressure stays 0: these laws have no yield point (they dissipate from the first touch), so
+// epc_law_scales reports no δ_y for them; p_y serves only to size the default stiffness.
+inline LinearStiffness linear_loading_stiffness(const LawSetup& setup, const char* law, int k, const char* name,
+                                                PairProperties& pair) {
+    pair = pair_properties(setup, false);
+    const bool has_yield = setup.material1.yield_stress > 0.0 &&
+                           (setup.second_body != SecondBody::sphere || setup.material2.yield_stress > 0.0);
+    const double given = parameter_or(setup, k, 0.0);
+    if (given != 0.0) {
+        if (!(given > 0.0)) fail_parameter(law, k, name, given, "must be > 0 N/m (0 selects (2 pi/3) p_y R*)");
+        return LinearStiffness{given, 0.0};
+    }
+    if (!has_yield)
+        fail(Status::invalid_argument,
+             std::string(law) + ": parameters[" + std::to_string(k) + "] (" + name + ") = 0 selects the default " +
+                 "(2 pi/3) p_y R*, which needs yield_stress > 0, but material1.yield_stress = " +
+                 format_value(setup.material1.yield_stress) +
+                 (setup.second_body == SecondBody::sphere
+                      ? " and material2.yield_stress = " + format_value(setup.material2.yield_stress)
+                      : std::string()) +
+                 ": give the stiffness or the yield stress");
+    return LinearStiffness{0.0, 2.0 * M_PI / 3.0 * pair_properties(setup, true).yield_pressure};
+}
+
+}  // namespace epcontact

@@ -1,0 +1,118 @@
+// Luding (2008), Granular Matter, "Cohesive, frictional powders: contact models for tension": the linear hysteretic
+// spring with an unloading stiffness that grows with the maximum overlap, as LIGGGHTS `hooke/hysteresis` implements
+// it (spec "Linear hysteretic laws" [verified in MercuryDPM and LIGGGHTS sources]; LIGGGHTS details in
+// tests/peers/liggghts/README.md, read in normal_model_hooke_hysteresis.h):
+//   δ* = k2max/(k2max − k1) φ_f 2R*   (2R* is Luding's contact length a12; φ_f the dimensionless plasticity depth)
+//   virgin loading, δ ≥ δ_max:  F = k1 δ                         for δ ≤ δ*
+//                               F = k2max (δ − δ*) + k1 δ*        for δ > δ*
+//   below the maximum:          F = k2 (δ − δ0), with
+//                               δ_max < δ*:  k2 = k1 + (k2max − k1) δ_max/δ*,  δ0 = (1 − k1/k2) δ_max
+//                               δ_max ≥ δ*:  k2 = k2max,  δ0 = (1 − k1/k2max) δ* = φ_f 2R*
+//   no cohesion (k_c = 0, the default): F = max(0, F), the contact opens at δ0.
+// Beyond δ* the spec's sentence "δ0 = (1 − k1/k2) δ_max" with k2 capped at k2max is ambiguous: read literally, δ0
+// would keep growing past φ_f 2R* while loading stays on k1. We follow LIGGGHTS, which is also what φ_f means —
+// the plastic overlap saturates at δ0 = φ_f 2R*, and beyond δ* the contact loads and unloads elastically on the
+// k2max line. So an impact with δ_max ≫ δ* rebounds with e → 1, not √(k1/k2max) (the harness's closed form
+// luding_restitution and the peer test check this against LIGGGHTS).
+//
+// Cohesion (opt-in, parameter 2 > 0): below the maximum F = max(k2(δ − δ0), −k_c δ), with k_c = ratio·k1. This is the
+// ONE law of the library that may return a negative (attractive) force, and then dF/dδ = −k_c < 0 on the cohesive
+// branch. On that branch δ_max is reset as LIGGGHTS does, to ½(δ + √(δ² + 4(k1 + k_c) δ δ*/(k2max − k1))): the
+// unloading line of the new δ_max passes through the current point, so re-loading starts from it. No force at
+// δ ≤ 0. The contact radius is √(R* δ) on loading, a_max √s on the unloading line (unloading_curve.hpp, n = 1), and 0
+// where the force is tensile.
+//
+// Parameters (0 = default, law_parameters.hpp):
+//   0 loading_stiffness_N_per_m  k1, N/m. Default per contact (2π/3) p_y R*, the Hertz secant at δ_y (linear_spring.hpp).
+//   1 max_stiffness_ratio        k2max/k1 > 1 (LIGGGHTS coefficientMaxElasticStiffness). Default 5.
+//   2 cohesion_stiffness_ratio   k_c/k1 ≥ 0 (LIGGGHTS coefficientAdhesionStiffness). Default 0: no adhesion, F ≥ 0.
+//   3 plasticity_depth           φ_f > 0 (LIGGGHTS coefficientPlasticityDepth). Default 0.05.
+//   The defaults k2max/k1 = 5 and φ_f = 0.05 are round values of the size used with this model, NOT derived from the
+//   material: give values for a real material.
+// Branches: plastic on virgin loading, unloading below the maximum (also on the cohesive branch), separated where
+// the force is 0. State: the maximum overlap (all zero = fresh contact).
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "epcontact/core/error.hpp"
+#include "epcontact/core/law_parameters.hpp"
+#include "epcontact/core/law_setup.hpp"
+#include "epcontact/core/linear_spring.hpp"
+#include "epcontact/core/response.hpp"
+#include "epcontact/core/unloading_curve.hpp"
+
+namespace epcontact {
+
+struct Luding {
+    static constexpr const char* name = "luding";
+    static constexpr const char* source = "Luding (2008) Granular Matter; as LIGGGHTS hooke/hysteresis";
+    static constexpr bool closed_form = true;
+    static constexpr bool yields = false; // σ_y is needed only for the default k1
+    static constexpr int state_size = 1;
+    static constexpr std::array<const char*, 1> slot_names{"max_overlap_m"};
+    static constexpr std::array<const char*, 4> parameter_names{"loading_stiffness_N_per_m", "max_stiffness_ratio",
+                                                                "cohesion_stiffness_ratio", "plasticity_depth"};
+    using State = std::array<double, state_size>;
+    enum Slot { max_overlap = 0 };
+
+    struct Parameters {
+        using law = Luding;
+        PairProperties pair;
+        LinearStiffness loading;       // k1
+        double max_ratio = 5.0;        // k2max/k1
+        double cohesion_ratio = 0.0;   // k_c/k1
+        double plasticity_depth = 0.05; // φ_f
+    };
+
+    static Parameters make(const LawSetup& setup) {
+        Parameters p;
+        p.loading = linear_loading_stiffness(setup, name, 0, parameter_names[0], p.pair);
+        p.max_ratio = parameter_or(setup, 1, 5.0);
+        if (!(p.max_ratio > 1.0)) fail_parameter(name, 1, parameter_names[1], p.max_ratio, "k2max/k1 must be > 1 (0 selects 5)");
+        p.cohesion_ratio = parameter_or(setup, 2, 0.0);
+        if (!(p.cohesion_ratio >= 0.0)) fail_parameter(name, 2, parameter_names[2], p.cohesion_ratio, "k_c/k1 must be >= 0");
+        p.plasticity_depth = parameter_or(setup, 3, 0.05);
+        if (!(p.plasticity_depth > 0.0))
+            fail_parameter(name, 3, parameter_names[3], p.plasticity_depth, "phi_f must be > 0 (0 selects 0.05)");
+        return p;
+    }
+
+    static void check_state(const Parameters&, double, const State& s) {
+        if (!(std::isfinite(s[max_overlap]) && s[max_overlap] >= 0.0))
+            fail(Status::invalid_state,
+                 "luding state max_overlap_m = " + format_value(s[max_overlap]) + ": must be finite and >= 0");
+    }
+
+    static NormalResponse update(const Parameters& p, double effective_radius, double overlap, State& s) {
+        if (!(overlap > 0.0)) return NormalResponse{};
+        const double k1 = p.loading.at(effective_radius);
+        const double k2max = p.max_ratio * k1;
+        const double limit = p.max_ratio / (p.max_ratio - 1.0) * p.plasticity_depth * 2.0 * effective_radius; // δ*
+        if (overlap >= s[max_overlap]) {
+            s[max_overlap] = overlap;
+            if (overlap <= limit)
+                return NormalResponse{k1 * overlap, k1, std::sqrt(effective_radius * overlap), Branch::plastic};
+            return NormalResponse{k2max * (overlap - limit) + k1 * limit, k2max, std::sqrt(effective_radius * overlap),
+                                  Branch::plastic};
+        }
+        const double dmax = s[max_overlap];
+        const bool saturated = dmax >= limit;
+        const double k2 = saturated ? k2max : k1 + (k2max - k1) * dmax / limit;
+        const double plastic_overlap = saturated ? (1.0 - 1.0 / p.max_ratio) * limit : (1.0 - k1 / k2) * dmax; // δ0
+        const double force_at_max = saturated ? k2max * (dmax - limit) + k1 * limit : k1 * dmax;
+        const UnloadingCurve line{dmax, force_at_max, std::sqrt(effective_radius * dmax), plastic_overlap, 1.0};
+        if (p.cohesion_ratio == 0.0) return unloading_response(line, overlap);
+        const double kc = p.cohesion_ratio * k1;
+        const double elastic = k2 * (overlap - plastic_overlap);
+        if (elastic > -kc * overlap) {
+            if (overlap > plastic_overlap) return unloading_response(line, overlap);
+            return NormalResponse{elastic, k2, 0.0, Branch::unloading};
+        }
+        s[max_overlap] = 0.5 * (overlap + std::sqrt(overlap * overlap + 4.0 * (k1 + kc) * overlap * limit / (k2max - k1)));
+        return NormalResponse{-kc * overlap, -kc, 0.0, Branch::unloading};
+    }
+};
+
+}  // namespace epcontact

@@ -1,0 +1,52 @@
+// The elastic unloading (and re-loading) curve below a previous maximum, shared by the laws of the comparison set:
+//   F = F_m s^n,   s = (δ − δ_r)/(δ_m − δ_r) ∈ (0, 1],   dF/dδ = n F/(δ − δ_r),   a = a_m √s,
+// with (δ_m, F_m, a_m) the overlap, force and contact radius at the maximum, δ_r the residual overlap where the
+// contact opens, and n the exponent.
+//   - n = 3/2 is Thornton's form: Hertz on a radius R_un = (3F_m/(4E*))² / (δ_m − δ_r)³ measured from δ_r
+//     (the two forms are the same curve; writing it in s makes F = F_m exact at the turning point). Its contact
+//     radius √(R_un (δ − δ_r)) equals a_m √s whenever R_un is chosen as 4E* a_m³/(3F_m) (Thornton, Brake).
+//   - n = 1 is the linear unloading of Walton–Braun and Luding, F = K_U (δ − δ_r).
+//   - other n: Etsion, Kligerman & Kadin (2005).
+// The contact radius a_m √s shrinks like a Hertz contact's from its value at the maximum (continuous there) to 0
+// where the contact opens; laws whose source gives no unloading contact radius use it as stated.
+//
+// Energy: with a loading curve L(δ) whose F/δ^{3/2} never increases (true of Hertz and of every fitted loading
+// curve here), the curve above lies below L on [δ_r, δ_m] — so no unload–reload loop creates energy — if and only
+// if n ≥ (3/2)(1 − δ_r/δ_m) [derived: compare ln F_m s^n with ln F_m (δ/δ_m)^{3/2}; their difference has one
+// interior extremum, which lies past δ_m exactly under this condition]. n = 3/2 always satisfies it; laws with
+// other exponents enforce it (see minimum_stable_exponent).
+#pragma once
+
+#include <cmath>
+
+#include "epcontact/core/response.hpp"
+
+namespace epcontact {
+
+struct UnloadingCurve {
+    double max_overlap = 0.0;        // δ_m, m
+    double max_force = 0.0;          // F_m, N
+    double max_contact_radius = 0.0; // a_m, m
+    double residual_overlap = 0.0;   // δ_r, m, in [0, δ_m)
+    double exponent = 1.5;           // n
+};
+
+// The smallest exponent for which the unloading curve stays below a loading curve with F/δ^{3/2} non-increasing.
+inline double minimum_stable_exponent(double residual_ratio) { return 1.5 * (1.0 - residual_ratio); }
+
+// The response at overlap δ < δ_m (callers handle δ ≥ δ_m on the loading curve). Separated at and below δ_r.
+inline NormalResponse unloading_response(const UnloadingCurve& c, double overlap) {
+    if (!(overlap > c.residual_overlap)) return NormalResponse{};
+    const double above_residual = overlap - c.residual_overlap;
+    const double s = above_residual / (c.max_overlap - c.residual_overlap);
+    NormalResponse r;
+    r.force = c.exponent == 1.5 ? c.max_force * s * std::sqrt(s)
+              : c.exponent == 1.0 ? c.max_force * s
+                                  : c.max_force * std::pow(s, c.exponent);
+    r.stiffness = c.exponent * r.force / above_residual;
+    r.contact_radius = c.max_contact_radius * std::sqrt(s);
+    r.branch = Branch::unloading;
+    return r;
+}
+
+}  // namespace epcontact

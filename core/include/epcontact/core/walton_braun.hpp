@@ -1,0 +1,81 @@
+// Walton & Braun (1986), J. Rheol.: the linear hysteretic spring (spec "Linear hysteretic laws" [verified in
+// MercuryDPM and LIGGGHTS sources]):
+//   virgin loading (δ ≥ δ_max):  F = K_L δ
+//   below the maximum:           F = K_U (δ − δ_res),  δ_res = δ_max (1 − K_L/K_U),  F = 0 for δ ≤ δ_res
+//   K_U = K_L / e²  (the restitution target e; the spec's other option K_U = K_L + S F_max is not implemented)
+// so that a normal impact rebounds with exactly e = √(K_L/K_U) at any speed [derived: the energies ½K_Lδ_max² in,
+// ½K_U(δ_max − δ_res)² = ½(K_L/K_U)K_Lδ_max² out]. Re-loading retraces the unloading line up to δ_max. No adhesion:
+// F ≥ 0. The contact radius is √(R* δ) on loading and a_max √s on the unloading line (unloading_curve.hpp, n = 1).
+//
+// Parameters (0 = default, law_parameters.hpp):
+//   0 loading_stiffness_N_per_m  K_L, N/m. Default: per contact, the Hertz secant stiffness at the yield overlap,
+//                                K_L = F_y/δ_y = (2π/3) p_y R* [derived] — so the default law needs σ_y > 0, and
+//                                its stiffness scales with R* like Hertz does. Given explicitly, K_L is the same
+//                                for every contact (the usual DEM linear spring) and σ_y may be 0.
+//   1 restitution                e in (0, 1]. Default √(2/3) = 0.8165: K_U = 1.5 K_L, the Hertz TANGENT stiffness at
+//                                δ_y next to the secant K_L — the elastic unloading stiffness of a contact that has
+//                                just yielded. A choice, not a material property: set e for a real material.
+// Branches: plastic on virgin loading (every loading is dissipative here), unloading below the maximum, separated
+// at and below δ_res. State: the maximum overlap (all zero = fresh contact).
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "epcontact/core/error.hpp"
+#include "epcontact/core/law_parameters.hpp"
+#include "epcontact/core/law_setup.hpp"
+#include "epcontact/core/linear_spring.hpp"
+#include "epcontact/core/response.hpp"
+#include "epcontact/core/unloading_curve.hpp"
+
+namespace epcontact {
+
+struct WaltonBraun {
+    static constexpr const char* name = "walton_braun";
+    static constexpr const char* source = "Walton & Braun (1986) J. Rheol.";
+    static constexpr bool closed_form = true;
+    static constexpr bool yields = false; // σ_y is needed only for the default K_L
+    static constexpr int state_size = 1;
+    static constexpr std::array<const char*, 1> slot_names{"max_overlap_m"};
+    static constexpr std::array<const char*, 2> parameter_names{"loading_stiffness_N_per_m", "restitution"};
+    using State = std::array<double, state_size>;
+    enum Slot { max_overlap = 0 };
+
+    struct Parameters {
+        using law = WaltonBraun;
+        PairProperties pair;
+        LinearStiffness loading;      // K_L, fixed or per unit R*
+        double stiffness_ratio = 1.5; // K_U/K_L = 1/e²
+    };
+
+    static Parameters make(const LawSetup& setup) {
+        Parameters p;
+        p.loading = linear_loading_stiffness(setup, name, 0, parameter_names[0], p.pair);
+        const double e = parameter_or(setup, 1, std::sqrt(2.0 / 3.0));
+        if (!(e > 0.0 && e <= 1.0)) fail_parameter(name, 1, parameter_names[1], e, "must be in (0, 1] (0 selects sqrt(2/3))");
+        p.stiffness_ratio = 1.0 / (e * e);
+        return p;
+    }
+
+    static void check_state(const Parameters&, double, const State& s) {
+        if (!(std::isfinite(s[max_overlap]) && s[max_overlap] >= 0.0))
+            fail(Status::invalid_state,
+                 "walton_braun state max_overlap_m = " + format_value(s[max_overlap]) + ": must be finite and >= 0");
+    }
+
+    static NormalResponse update(const Parameters& p, double effective_radius, double overlap, State& s) {
+        if (!(overlap > 0.0)) return NormalResponse{};
+        const double k_loading = p.loading.at(effective_radius);
+        if (overlap >= s[max_overlap]) {
+            s[max_overlap] = overlap;
+            return NormalResponse{k_loading * overlap, k_loading, std::sqrt(effective_radius * overlap), Branch::plastic};
+        }
+        const double dmax = s[max_overlap];
+        return unloading_response(UnloadingCurve{dmax, k_loading * dmax, std::sqrt(effective_radius * dmax),
+                                                 dmax * (1.0 - 1.0 / p.stiffness_ratio), 1.0},
+                                  overlap);
+    }
+};
+
+}  // namespace epcontact

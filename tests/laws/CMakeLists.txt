@@ -1,0 +1,15 @@
+# The comparison-set laws (jackson_green, brake, kogut_etsion, walton_braun, luding) against their sources' closed
+# forms and the invariants every law owes a host, through the public C header only.
+add_executable(epc_law_tests
+  law_reference.cpp
+  test_catalogue.cpp
+  test_jackson_green.cpp
+  test_kogut_etsion.cpp
+  test_brake.cpp
+  test_walton_braun.cpp
+  test_luding.cpp
+  test_invariants.cpp
+)
+target_link_libraries(epc_law_tests PRIVATE epcontact GTest::gtest_main)
+target_compile_options(epc_law_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(epc_law_tests PROPERTIES LABELS "laws" DISCOVERY_TIMEOUT 60)
