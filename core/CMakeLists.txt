@@ -7,7 +7,9 @@ add_library(epcontact_core OBJECT
   src/impact.cpp
   src/scene.cpp
 )
+# calibration/ holds the generated table of fitted constants (rathbone_calibration.hpp, from fit_rathbone.py).
 target_include_directories(epcontact_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/calibration>)
 target_link_libraries(epcontact_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_options(epcontact_core PRIVATE -Wall -Wextra -Wpedantic)

@@ -1,4 +1,5 @@
-# The comparison-set laws (jackson_green, brake, kogut_etsion, walton_braun, luding) against their sources' closed
+# The Rathbone-type law against held-out FEM, and the comparison-set laws (jackson_green, brake, kogut_etsion,
+# walton_braun, luding) against their sources' closed
 # forms and the invariants every law owes a host, through the public C header only.
 add_executable(epc_law_tests
   law_reference.cpp
@@ -9,7 +10,9 @@ add_executable(epc_law_tests
   test_walton_braun.cpp
   test_luding.cpp
   test_invariants.cpp
+  test_rathbone.cpp
 )
 target_link_libraries(epc_law_tests PRIVATE epcontact GTest::gtest_main)
 target_compile_options(epc_law_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(epc_law_tests PRIVATE EPC_FEM_DATA_DIR="${PROJECT_SOURCE_DIR}/core/calibration/fem_data")
 gtest_discover_tests(epc_law_tests PROPERTIES LABELS "laws" DISCOVERY_TIMEOUT 60)

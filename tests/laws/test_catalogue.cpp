@@ -68,7 +68,6 @@ TEST(Catalogue, EveryLawIsListedWithOneStateSlotAndItsParameters) {
         EXPECT_EQ(lawref::create_status(e.id, lawref::steel_on_flat(), too_many), EPC_ERR_INVALID_ARGUMENT) << e.name;
         EXPECT_NE(std::string(epc_last_error()).find("parameter_count"), std::string::npos) << epc_last_error();
     }
-    EXPECT_EQ(listed.count(3), 0u) << "id 3 is reserved (Rathbone)";
 }
 
 TEST(Catalogue, OnlyTheElasticPlasticLawsReportAYieldOverlap) {

@@ -55,6 +55,8 @@ std::vector<LawCase> cases() {
         {"brake", EPC_LAW_BRAKE, {}},
         {"walton_braun", EPC_LAW_WALTON_BRAUN, {0.0, 0.5}},
         {"luding", EPC_LAW_LUDING, {0.0, 3.0, 0.0, 0.002}},
+        {"rathbone", EPC_LAW_RATHBONE, {}},
+        {"thornton", EPC_LAW_THORNTON, {}},
     };
     for (const Variant& v : variants) {
         all.push_back({v.name + "_steel_flat", v.law, v.parameters, steel, 5e-3});

@@ -75,6 +75,7 @@ EPC_API const char* epc_last_error(void);
  * ------------------------------------------------------------------------------------------------------- */
 #define EPC_LAW_HERTZ 1    /* elastic Hertz (1882) */
 #define EPC_LAW_THORNTON 2 /* Thornton (1997): Hertz, linear plastic, Hertzian unloading on R_un */
+#define EPC_LAW_RATHBONE 3 /* Rathbone-type law (structure of Rathbone et al. 2015), epcontact's FEM calibration */
 #define EPC_LAW_JACKSON_GREEN 4 /* Jackson & Green (2005) loading; unloading Jackson-Chusoipin-Green or Etsion et al. */
 #define EPC_LAW_BRAKE 5         /* Brake-type four-regime law (structure of Brake 2012, epcontact constants) */
 #define EPC_LAW_KOGUT_ETSION 6  /* Kogut & Etsion (2002) loading fits; unloading Etsion et al. (2005) or Thornton */

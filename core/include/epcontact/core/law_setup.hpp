@@ -14,6 +14,7 @@ namespace epcontact {
 enum class LawId : std::int32_t {
     hertz = 1,
     thornton = 2,
+    rathbone = 3,
     jackson_green = 4,
     brake = 5,
     kogut_etsion = 6,

@@ -17,6 +17,7 @@
 #include "epcontact/core/kogut_etsion.hpp"
 #include "epcontact/core/law_setup.hpp"
 #include "epcontact/core/luding.hpp"
+#include "epcontact/core/rathbone.hpp"
 #include "epcontact/core/thornton.hpp"
 #include "epcontact/core/walton_braun.hpp"
 
@@ -28,7 +29,7 @@ struct LawList {
     static constexpr int size = sizeof...(Laws);
 };
 
-using AllLaws = LawList<Hertz, Thornton, JacksonGreen, Brake, KogutEtsion, WaltonBraun, Luding>;
+using AllLaws = LawList<Hertz, Thornton, Rathbone, JacksonGreen, Brake, KogutEtsion, WaltonBraun, Luding>;
 
 template <class Law>
 constexpr LawId law_id();
@@ -39,6 +40,7 @@ template <> constexpr LawId law_id<Brake>() { return LawId::brake; }
 template <> constexpr LawId law_id<KogutEtsion>() { return LawId::kogut_etsion; }
 template <> constexpr LawId law_id<WaltonBraun>() { return LawId::walton_braun; }
 template <> constexpr LawId law_id<Luding>() { return LawId::luding; }
+template <> constexpr LawId law_id<Rathbone>() { return LawId::rathbone; }
 
 // Calls f(Law{}) for the law with this id; throws unknown_law if there is none.
 template <class F, class... Laws>

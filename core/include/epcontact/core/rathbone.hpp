@@ -1,0 +1,185 @@
+// Rathbone-type elastic–plastic law: the structure of Rathbone, Marigo, Dini & van Wachem (2015, Powder Technol.)
+// — Hertz to yield, a non-linear elastic–plastic loading branch, elastic unloading on a flattened contact with a
+// residual overlap, re-loading along the unloading branch back to the maximum — rebuilt BY THE PAPER'S METHOD with
+// OUR constants: fitted to CalculiX FEM of an elastic–perfectly plastic sphere on a rigid flat
+// (core/calibration/: fem_grid.py, fit_rathbone.py, README.md; constants in the generated
+// core/calibration/rathbone_calibration.hpp). The paper's own equations and constants are not available to us;
+// nothing here is theirs.
+//
+// With x = δ/δ_y, s = √x, t = s − 1 (δ_y, F_y of Eq. 2 with the project's p_y):
+//   virgin loading, x ≤ 1:   F = F_y x^{3/2}                                  (Hertz)
+//                   x > 1:   F = F_y s³ (1 + a t) / (1 + a t + b t²)           (C¹ at x = 1, → linear in x)
+//   turning point (δ_m, F_m), x_m = δ_m/δ_y > 1 (evaluated once, at the first step below the maximum):
+//     ρ = c_r (1 − x_m^−p_r)(1 − x_m^−q_r)(1 + k_r ε x_m^{3/2}),  δ_res = ρ δ_m
+//     w = clamp(w_∞ ρ/(w_k + ρ) (1 − k_w √(ε x_m^{3/2})), 0, 1),  u_m = δ_m − δ_res
+//     A = w F_m / u_m,  B = (1 − w) F_m / u_m^{3/2}
+//   unloading / re-loading, u = δ − δ_res:  F = u (A + B √u) for u > 0, else 0
+//     (= F_m r (w + (1 − w)√r), r = u/u_m: between a flat punch (linear) and Hertz on the flattened cap);
+//   F = min(F_unloading, F_virgin): the unloading branch lies below the virgin curve below δ_m and above it beyond,
+//   so re-loading retraces it up to δ_m and then continues on the virgin curve, without storing δ_m.
+// Parameters: a, b, c_r, … = c0 + c_λ (λ − λ_ref) + c_ν (ν − 0.3), λ = ln(E′/σ_y), and ε = (π p_y/(2E′))² = δ_y/R
+// of the sphere-on-flat problem, E′ = E/(1−ν²), of the body that yields first (yielding_body.hpp). For a pair
+// of spheres, δ_y and F_y are the pair's (E*, R*), and the fit's sphere is the yielding body with its own E′: exact
+// for a sphere on a rigid flat and for two identical spheres (the symmetric half problem), an interpolation for
+// other pairs. Range of the fit: E′/σ_y ≈ 100–2000 (50 to 9 δ_y), ν 0.2–0.4, δ ≤ 100 δ_y and δ/R ≤ 0.02. Beyond
+// the fitted maxima, ρ and w are held at their values at x_fit = clamp(0.03/ε, 2, 150) [our choice: 1.5 times the
+// edge of the FEM data, where ρ ≤ 0.8 for every calibrated material]: the loading
+// curve extrapolates smoothly, but the residual-overlap trend (1 + k_r ε x^{3/2}) would reach ρ = 1 — no elastic
+// recovery at all, then an unloading curve above the loading curve, i.e. energy created — near 400 δ_y for steel.
+// Contact radius: √(R* δ) on virgin loading (spec: a_max² = R* δ_max); on unloading the elastic (Sneddon) relation
+// dF/dδ = 2E* a, which holds for the elastic unloading of any axisymmetric contact.
+// State (3 doubles; all zero = fresh):
+//   virgin mode    (slot 2 == 0): slot 0 = δ_m, slot 1 = F_m
+//   unloading mode (slot 2 >  0): slot 0 = δ_res, slot 1 = A, slot 2 = B
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "epcontact/core/error.hpp"
+#include "epcontact/core/law_setup.hpp"
+#include "epcontact/core/material.hpp"
+#include "epcontact/core/response.hpp"
+#include "epcontact/core/yielding_body.hpp"
+#include "rathbone_calibration.hpp"
+
+namespace epcontact {
+
+struct Rathbone {
+    static constexpr const char* name = "rathbone";
+    static constexpr const char* source =
+        "structure of Rathbone, Marigo, Dini & van Wachem (2015) Powder Technol.; constants: epcontact's own "
+        "CalculiX FEM calibration (core/calibration), not the paper's";
+    static constexpr bool closed_form = true;
+    static constexpr bool yields = true;
+    static constexpr int state_size = 3;
+    // Slot 0 is the maximum overlap while loading, the residual overlap once unloading (see the mode rule above).
+    static constexpr std::array<const char*, 3> slot_names{"max_overlap_m_or_residual_overlap_m",
+                                                           "max_force_N_or_linear_coefficient_N_per_m",
+                                                           "unloading_coefficient_N_per_m1.5_or_0"};
+    static constexpr std::array<const char*, 0> parameter_names{};
+    using State = std::array<double, state_size>;
+
+    struct Parameters {
+        using law = Rathbone;
+        PairProperties pair;
+        double yield_ratio;        // δ_y / R*
+        double yield_force_factor; // F_y / R*² = (4/3) E* (δ_y/R*)^{3/2}
+        double load_a, load_b;
+        double residual_c, residual_p, residual_q, residual_k;
+        double shape_w_inf, shape_w_k, shape_k;
+        double epsilon;            // δ_y/R of the sphere-on-flat problem of the yielding body
+        double fitted_max_ratio;   // x_fit: turning points beyond it take ρ and w from x_fit
+    };
+
+    static double calibrated(double c0, double c_lambda, double c_nu, double lambda, double nu) {
+        return c0 + c_lambda * (lambda - calibration::RATHBONE_LAMBDA_REF) + c_nu * (nu - 0.3);
+    }
+
+    static Parameters make(const LawSetup& setup) {
+        using namespace calibration;
+        Parameters p{};
+        p.pair = pair_properties(setup, yields);
+        p.yield_ratio = yield_overlap_per_radius(p.pair.effective_modulus, p.pair.yield_pressure);
+        p.yield_force_factor = (4.0 / 3.0) * p.pair.effective_modulus * p.yield_ratio * std::sqrt(p.yield_ratio);
+        const YieldingBody body = yielding_body(setup);
+        const double lambda = std::log(body.plane_strain_modulus / body.yield_stress), nu = body.poisson_ratio;
+        p.load_a = calibrated(RATHBONE_LOAD_A_C0, RATHBONE_LOAD_A_CLAM, RATHBONE_LOAD_A_CNU, lambda, nu);
+        p.load_b = calibrated(RATHBONE_LOAD_B_C0, RATHBONE_LOAD_B_CLAM, RATHBONE_LOAD_B_CNU, lambda, nu);
+        p.residual_c = calibrated(RATHBONE_RES_C_C0, RATHBONE_RES_C_CLAM, RATHBONE_RES_C_CNU, lambda, nu);
+        p.residual_p = calibrated(RATHBONE_RES_P_C0, RATHBONE_RES_P_CLAM, RATHBONE_RES_P_CNU, lambda, nu);
+        p.residual_q = calibrated(RATHBONE_RES_Q_C0, RATHBONE_RES_Q_CLAM, RATHBONE_RES_Q_CNU, lambda, nu);
+        p.residual_k = calibrated(RATHBONE_RES_K_C0, RATHBONE_RES_K_CLAM, RATHBONE_RES_K_CNU, lambda, nu);
+        p.shape_w_inf = calibrated(RATHBONE_UNL_W_INF_C0, RATHBONE_UNL_W_INF_CLAM, RATHBONE_UNL_W_INF_CNU, lambda, nu);
+        p.shape_w_k = calibrated(RATHBONE_UNL_W_K_C0, RATHBONE_UNL_W_K_CLAM, RATHBONE_UNL_W_K_CNU, lambda, nu);
+        p.shape_k = calibrated(RATHBONE_UNL_K_C0, RATHBONE_UNL_K_CLAM, RATHBONE_UNL_K_CNU, lambda, nu);
+        p.epsilon = yield_overlap_per_radius(body.plane_strain_modulus, body.yield_pressure_factor * body.yield_stress);
+        p.fitted_max_ratio = std::clamp(0.03 / p.epsilon, 2.0, 150.0);
+        // Far outside the fitted λ range the linear trends could turn the loading curve non-monotone or singular;
+        // the denominator 1 + a t + b t² and the large-x slope a/b must stay positive.
+        if (!(p.load_a > 0.0 && p.load_b > 0.0))
+            fail(Status::unsupported, "rathbone: E'/sigma_y = " + format_value(std::exp(lambda)) + " and nu = " +
+                                          format_value(nu) + " are too far outside the calibrated range "
+                                                             "(E'/sigma_y 50-2000, nu 0.2-0.4)");
+        return p;
+    }
+
+    // Virgin curve. The rational form needs one square root and one division per step.
+    static NormalResponse loading(const Parameters& p, double radius, double overlap) {
+        const double yield_overlap = p.yield_ratio * radius;
+        const double yield_force = p.yield_force_factor * radius * radius;
+        const double x = overlap / yield_overlap, s = std::sqrt(x);
+        NormalResponse r;
+        r.contact_radius = std::sqrt(radius * yield_overlap) * s;  // √(R* δ)
+        if (x <= 1.0) {
+            r.force = yield_force * x * s;
+            r.stiffness = 1.5 * yield_force * s / yield_overlap;
+            r.branch = Branch::elastic;
+            return r;
+        }
+        const double t = s - 1.0, numerator = 1.0 + p.load_a * t, denominator = numerator + p.load_b * t * t;
+        const double shape = numerator / denominator;  // F = F_y s³ · shape(t)
+        // d(shape)/dt = (a·den − num·(a + 2 b t))/den² = −b t (2 + a t)/den²; dF/dδ = F_y/δ_y · dF̂/ds · 1/(2s).
+        const double dshape = -p.load_b * t * (2.0 + p.load_a * t) / (denominator * denominator);
+        r.force = yield_force * x * s * shape;
+        r.stiffness = yield_force / yield_overlap * (3.0 * x * shape + x * s * dshape) / (2.0 * s);
+        r.branch = Branch::plastic;
+        return r;
+    }
+
+    // (δ_res, A, B) of the unloading branch from a yielded maximum (x_m > 1).
+    static State turning_point(const Parameters& p, double radius, double max_overlap, double max_force) {
+        const double xm = std::min(max_overlap / (p.yield_ratio * radius), p.fitted_max_ratio);
+        const double geometric = p.epsilon * xm * std::sqrt(xm);  // ε x_m^{3/2}
+        const double rho = p.residual_c * (1.0 - std::pow(xm, -p.residual_p)) * (1.0 - std::pow(xm, -p.residual_q)) *
+                           (1.0 + p.residual_k * geometric);
+        const double w = std::clamp(p.shape_w_inf * rho / (p.shape_w_k + rho) * (1.0 - p.shape_k * std::sqrt(geometric)),
+                                    0.0, 1.0);
+        const double residual = rho * max_overlap, recovery = max_overlap - residual;
+        return State{residual, w * max_force / recovery, (1.0 - w) * max_force / (recovery * std::sqrt(recovery))};
+    }
+
+    static void check_state(const Parameters&, double, const State& s) {
+        const bool finite = std::isfinite(s[0]) && std::isfinite(s[1]) && std::isfinite(s[2]);
+        if (!finite || s[0] < 0.0 || s[1] < 0.0 || s[2] < 0.0 || (s[2] == 0.0 && s[1] > 0.0 && s[0] == 0.0))
+            fail(Status::invalid_state, std::string("rathbone state (") + slot_names[0] + " = " + format_value(s[0]) +
+                                            ", " + slot_names[1] + " = " + format_value(s[1]) + ", " + slot_names[2] +
+                                            " = " + format_value(s[2]) +
+                                            "): all finite and >= 0, and a force needs an overlap");
+    }
+
+    static NormalResponse update(const Parameters& p, double radius, double overlap, State& s) {
+        if (!(overlap > 0.0)) return NormalResponse{};
+        if (s[2] == 0.0) {  // virgin mode: (δ_m, F_m)
+            if (overlap >= s[0]) {
+                const NormalResponse r = loading(p, radius, overlap);
+                s[0] = overlap;
+                s[1] = r.force;
+                return r;
+            }
+            // Below a maximum that never yielded the contact unloads along Hertz, i.e. the virgin curve itself.
+            if (s[0] <= p.yield_ratio * radius) return loading(p, radius, overlap);
+            const State next = turning_point(p, radius, s[0], s[1]);
+            if (!(next[2] > 0.0)) return loading(p, radius, overlap);  // F_m underflowed: nothing to unload
+            s = next;
+        }
+        const double u = overlap - s[0];
+        if (!(u > 0.0)) return NormalResponse{};
+        const double root = std::sqrt(u);
+        NormalResponse r;
+        r.force = u * (s[1] + s[2] * root);
+        const NormalResponse virgin = loading(p, radius, overlap);
+        if (virgin.force <= r.force) {  // back on the virgin curve: a new maximum
+            s = State{overlap, virgin.force, 0.0};
+            return virgin;
+        }
+        r.stiffness = s[1] + 1.5 * s[2] * root;
+        r.contact_radius = r.stiffness / (2.0 * p.pair.effective_modulus);
+        r.branch = Branch::unloading;
+        return r;
+    }
+};
+
+}  // namespace epcontact

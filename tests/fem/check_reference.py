@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""Checks of the pure-Python reference of the fitted Rathbone-type law (no ccx needed):
+Hertz below yield (value and slope continuity at delta_y), continuity along fine DEM-like paths
+(turning points, re-yield), elastic unloading = Hertz, identical-sphere mapping, and the FEM errors
+recorded in core/calibration/rathbone_calibration.json (loading vs the sawtooth-free FEM trend <= 2 %,
+residual overlap <= 3 %, re-loading shape <= 2 %).
+
+    /usr/bin/python3 tests/fem/check_reference.py        exit code 0 = pass, 1 = fail
+"""
+import math
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, '..', '..', 'core', 'calibration'))
+import rathbone_reference as ref  # noqa: E402
+
+
+def main():
+    fails = []
+    cal = ref.load_calibration()
+    E, nu, sy, R = 200e9, 0.3, 400e6, 1e-3
+    p = ref.params(E, nu, sy, R, cal)
+    dy, Fy = p['dy'], p['Fy']
+    # Hertz below yield, C1 at yield
+    for x in (0.1, 0.5, 1.0):
+        F = ref.virgin_force(p, x * dy)
+        if abs(F / (p['k'] * (x * dy) ** 1.5) - 1) > 1e-12:
+            fails.append('Hertz at x=%g' % x)
+    h = 1e-6
+    sl = (ref.virgin_force(p, (1 + h) * dy) - ref.virgin_force(p, (1 - h) * dy)) / (2 * h * Fy)
+    if abs(sl - 1.5) > 1e-4:
+        fails.append('slope at yield %.6f != 1.5' % sl)
+    # fine path: load 30, unload to 0, reload 60, partial unload, reload 100
+    xs = []
+    for a, b in ((0, 30), (30, 0), (0, 60), (60, 40), (40, 100), (100, 0)):
+        n = 3000
+        xs += [a + (b - a) * i / n for i in range(1, n + 1)]
+    st = ref.new_state()
+    Fprev, xprev, worst = 0.0, 0.0, 0.0
+    for x in xs:
+        F = ref.step(p, st, x * dy)
+        if F < 0:
+            fails.append('negative force')
+            break
+        jump = abs(F - Fprev) / Fy / max(abs(x - xprev), 1e-12)
+        worst = max(worst, jump)
+        Fprev, xprev = F, x
+    # slope bound: nothing steeper than ~ the unloading stiffness (finite difference over dx = 0.01..0.03)
+    if worst > 50.0:
+        fails.append('discontinuity along the path (max dF/dx = %.1f F_y)' % worst)
+    # elastic unloading from below yield retraces Hertz
+    st = ref.new_state()
+    for x in (0.3, 0.8, 0.5, 0.2, 0.9):
+        F = ref.step(p, st, x * dy)
+        if abs(F / (Fy * x ** 1.5) - 1) > 1e-9:
+            fails.append('elastic unloading at x=%g' % x)
+    # identical spheres: same force at twice the overlap (models.md mapping)
+    path = [x * dy for x in (1, 5, 30, 12, 20, 45, 80, 50)]
+    F1 = ref.force_path(E, nu, sy, R, path, cal)
+    F2 = ref.force_path(E, nu, sy, R, [2 * d for d in path], cal, geometry='identical')
+    if max(abs(a - b) for a, b in zip(F1, F2)) > 1e-9 * max(F1):
+        fails.append('identical-sphere mapping')
+    # recorded FEM errors
+    errs = cal.get('errors', [])
+    for e in errs:
+        if e['load_max_smooth'] > 0.02:
+            fails.append('%s loading vs smoothed FEM %.2f%%' % (e['tag'], 100 * e['load_max_smooth']))
+        for cy in e['cycles']:
+            if 'dres_rel_err' in cy and abs(cy['dres_rel_err']) > 0.03:
+                fails.append('%s residual %.2f%%' % (e['tag'], 100 * cy['dres_rel_err']))
+            if 'reload_shape_err' in cy and cy['reload_shape_err'] > 0.02:
+                fails.append('%s re-loading shape %.2f%%' % (e['tag'], 100 * cy['reload_shape_err']))
+    print('slope at yield / Hertz slope: %.6f; fine-path max |dF/dx|: %.1f F_y/delta_y; %d FEM cases checked'
+          % (sl / 1.5, worst, len(errs)))
+    for f in fails:
+        print('FAIL:', f)
+    print('PASS' if not fails else 'FAIL')
+    return 0 if not fails else 1
+
+
+if __name__ == '__main__':
+    sys.exit(main())
