@@ -1,0 +1,51 @@
+#include "contact_batch.hpp"
+
+namespace epc_lammps {
+
+std::string ContactBatch::bind(const epc_law* l) {
+    law = l;
+    if (epc_law_state_size(law, &state_size) != EPC_OK || epc_law_effects(law, &effects) != EPC_OK)
+        return epc_last_error();
+    swap_signs.assign(static_cast<std::size_t>(state_size), 1);
+    for (int64_t s = 0; s < state_size; ++s)
+        if (epc_law_state_slot_swap_sign(law, s, &swap_signs[s]) != EPC_OK) return epc_last_error();
+    return "";
+}
+
+int64_t ContactBatch::push() {
+    const std::size_t needed = static_cast<std::size_t>(count + 1);
+    if (needed > overlap.size()) {
+        const std::size_t n = needed < 64 ? 64 : 2 * needed;
+        for (auto* v : {&overlap, &radius, &mass, &rate, &force, &lever_i, &lever_j}) v->resize(n);
+        for (auto* v : {&normal, &tangential_increment, &rotation_increment, &tangential_force, &rolling_torque})
+            v->resize(3 * n);
+        for (auto* v : {&atom_i, &atom_j, &record_i, &record_j}) v->resize(n);
+        state.resize(n * static_cast<std::size_t>(state_size > 0 ? state_size : 1));
+    }
+    return count++;
+}
+
+std::string ContactBatch::evaluate() {
+    if (count == 0) return "";
+    epc_batch b;
+    epc_batch_init(&b);
+    b.count = count;
+    b.overlap = overlap.data();
+    b.effective_radius = radius.data();
+    b.effective_mass = (effects & EPC_EFFECT_DAMPING) ? mass.data() : nullptr;
+    b.state = state_size > 0 ? state.data() : nullptr;
+    b.state_slot_stride = 1;                 // AoS: the slots of one contact are adjacent,
+    b.state_contact_stride = state_size;     // as in a LAMMPS history array
+    b.force = force.data();
+    b.overlap_rate = rate.data();
+    b.normal = normal.data();
+    b.tangential_increment = tangential_increment.data();
+    b.rotation_increment = rotation_increment.data();
+    b.tangential_force = tangential_force.data();
+    b.rolling_torque = rolling_torque.data();
+    const int32_t status = epc_batch_update(law, &b);
+    if (status == EPC_OK) return "";
+    return std::string(epc_status_string(status)) + ": " + epc_last_error();
+}
+
+}  // namespace epc_lammps

@@ -1,0 +1,37 @@
+// Caller-owned arrays for one epc_batch_update of one law: the contacts of that law gathered from the neighbour
+// list (or the wall) in one step. Arrays only grow (doubling), so after the first steps no step allocates.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "epcontact/epcontact.h"
+
+namespace epc_lammps {
+
+struct ContactBatch {
+    const epc_law* law = nullptr;
+    int64_t state_size = 0;
+    int32_t effects = 0;
+    std::vector<int> swap_signs;  // per state slot, from epc_law_state_slot_swap_sign
+
+    int64_t count = 0;
+    // Inputs (AoS vectors: 3 doubles per contact; state: state_size doubles per contact, LAMMPS-style history).
+    std::vector<double> overlap, radius, mass, rate, normal, tangential_increment, rotation_increment, state;
+    // Outputs.
+    std::vector<double> force, tangential_force, rolling_torque;
+    // Who the contact is: atoms (local index; j may be a ghost), record offsets in the history (-1: none).
+    std::vector<int> atom_i, atom_j, record_i, record_j;
+    std::vector<double> lever_i, lever_j;  // distance from each centre to the contact point
+
+    // Describes the law (state size, effects, swap signs); "" on success.
+    std::string bind(const epc_law* l);
+    void clear() { count = 0; }
+    // Makes room for one more contact and returns its index.
+    int64_t push();
+    // Runs epc_batch_update over the gathered contacts; "" on success, else the library's message.
+    std::string evaluate();
+};
+
+}  // namespace epc_lammps

@@ -1,0 +1,73 @@
+// pair_style epcontact: any epcontact law (and its effects) between granular spheres, one law per type pair,
+// evaluated in batches through the library's C ABI: every step the contacts of each law are gathered from the
+// neighbour list into caller-owned arrays and updated with one epc_batch_update per law.
+//
+//   pair_style epcontact [R_max]            R_max: largest radius ever present (default: the largest at init)
+//   pair_coeff I J LAW E nu [sigma_y] [material2 ...] [damping e] [tangential mu] [rolling mu_r [epsd|constant]]
+//   pair_coeff * * scene FILE.json NAME_1 .. NAME_ntypes   (material names per type; NULL: no interaction)
+//
+// Needs atom_style sphere, newton off, comm_modify vel yes. Unset I-J pairs are mixed from I-I and J-J when both
+// use the same law and effects (material1 from I, material2 from J).
+//
+// Geometry of a contact (i, j) — the library's convention, body 1 = i:
+//   n = (x_j − x_i)/|x_j − x_i| (from i to j), δ = r_i + r_j − |x_j − x_i|, R* = r_i r_j/(r_i + r_j),
+//   m* = m_i m_j/(m_i + m_j), dδ/dt = (v_i − v_j)·n,
+//   contact point velocity of each body: c_i = v_i + ω_i × (ℓ_i n), c_j = v_j + ω_j × (−ℓ_j n),
+//   with the lever arms ℓ_i = r_i − δ/2, ℓ_j = r_j − δ/2 (the contact plane halves the overlap),
+//   tangential increment Δξ = (c_i − c_j) Δt, rolling rotation increment Δθ = (ω_i − ω_j) Δt.
+// Forces and torques from the library's normal force F_n, tangential force F_t on i and rolling torque M_r on i:
+//   f_i = −F_n n + F_t,                  f_j = −f_i,
+//   τ_i = ℓ_i n × F_t + M_r,             τ_j = (−ℓ_j n) × (−F_t) − M_r = ℓ_j n × F_t − M_r.
+// (With LAMMPS's own n_L = (x_i − x_j)/r = −n this reads τ_i = −ℓ_i n_L × F_t, as in pair granular.)
+// Every quantity is a difference of per-body terms computed by the same code, so evaluating the contact as (j, i)
+// gives exactly the negated vectors: the two ranks that share a contact compute bit-identical swapped states.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "contact_batch.hpp"
+#include "epcontact/epcontact.h"
+#include "law_spec.hpp"
+#include "pair.h"
+
+namespace epc_lammps {
+
+class FixEpcontactHistory;
+
+class PairEpcontact : public LAMMPS_NS::Pair {
+public:
+    explicit PairEpcontact(LAMMPS_NS::LAMMPS* lmp);
+    ~PairEpcontact() override;
+
+    void compute(int eflag, int vflag) override;
+    void settings(int narg, char** arg) override;
+    void coeff(int narg, char** arg) override;
+    void init_style() override;
+    double init_one(int i, int j) override;
+    double memory_usage() override;
+
+    // For tests and diagnostics: contacts evaluated in the last pass, per law.
+    const std::vector<ContactBatch>& batches() const { return batches_; }
+
+private:
+    void allocate();
+    int add_law(const epc_law* law, bool owned);
+    void ensure_history();
+
+    double radius_max_setting_ = 0.0;
+    std::vector<double> type_radius_max_;        // per type, set at init
+    std::vector<std::vector<int>> law_index_;    // [I][J] -> index into laws_ / batches_, -1: no interaction
+    std::vector<std::vector<LawSpec>> specs_;    // [I][J] from pair_coeff (coefficient mode)
+    std::vector<std::vector<int>> spec_set_;
+    std::vector<const epc_law*> laws_;
+    std::vector<epc_law*> owned_laws_;
+    std::vector<ContactBatch> batches_;
+    epc_scene* scene_ = nullptr;
+    bool scene_mode_ = false;
+    bool laws_current_ = false;  // laws_ match the coefficients
+    FixEpcontactHistory* history_ = nullptr;
+    long long last_step_ = -1;
+};
+
+}  // namespace epc_lammps

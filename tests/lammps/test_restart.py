@@ -1,0 +1,54 @@
+"""write_restart / read_restart round trip: settle.in for 4000 steps, then settle_continue.in from its restart
+file for 3000 more, against the same 4000 + 3000 steps run in one process (settle.in with steps2). Both start the
+second run with a setup force evaluation, so the restarted run must reproduce the uninterrupted one: contact
+history (pair and wall) restored from the file, incremental state not advanced twice at the setup step."""
+import pytest
+
+from lammps_run import run, thermo_tables
+
+
+def test_restart_continues_exactly(tmp_path):
+    screen, _ = run("settle.in", tmp_path / "ref", {"steps": 4000, "steps2": 3000, "every": 1000})
+    reference = thermo_tables(screen)[-1]
+    run("settle.in", tmp_path / "rst", {"steps": 4000, "every": 1000, "write_restart": 1,
+                                       "restart_out": "settle.restart"})
+    screen, _ = run("settle_continue.in", tmp_path / "rst", {"steps": 3000, "every": 1000,
+                                                            "restart_in": "settle.restart"})
+    restarted = thermo_tables(screen)[-1]
+    assert restarted["Step"] == reference["Step"] == [4000, 5000, 6000, 7000]
+    # One rank, same atom order, same operations: the same numbers (printed with 12 significant digits). The
+    # history counts must match too: a history lost in the file would be a different dynamics within 1000 steps.
+    for column in ("KinEng", "c_zmean", "f_floor[3]", "f_floor[4]", "f_EPCONTACT_HISTORY[1]",
+                   "f_EPCONTACT_HISTORY[2]", "f_EPCONTACT_HISTORY[3]", "f_EPCONTACT_HISTORY[4]"):
+        assert restarted[column] == pytest.approx(reference[column], rel=1e-11, abs=0), column
+    assert reference["f_EPCONTACT_HISTORY[2]"][0] > 500, "the restart must carry many live contacts"
+
+
+def test_restart_without_history_differs(tmp_path):
+    """Control: continuing from the file but with the contact history discarded (the history fix created under
+    another ID would not receive it) must change the result; otherwise the test above proves nothing."""
+    run("settle.in", tmp_path, {"steps": 4000, "every": 1000, "write_restart": 1, "restart_out": "settle.restart"})
+    kept, _ = run("settle_continue.in", tmp_path, {"steps": 1000, "every": 1000, "restart_in": "settle.restart"})
+    lost, _ = run("settle_continue.in", tmp_path, {"steps": 1000, "every": 1000, "restart_in": "settle.restart",
+                                                   "floor_id": "floor_new"})
+    a, b = thermo_tables(kept)[-1], thermo_tables(lost)[-1]
+    assert a["KinEng"][-1] != pytest.approx(b["KinEng"][-1], rel=1e-6)
+
+
+def test_restart_on_two_ranks(tmp_path):
+    """The same round trip on 2 ranks: the history travels through the restart file and is redistributed to the
+    ranks (a rank may start with no atoms at all, and the setup exchange moves records before any step)."""
+    screen, _ = run("settle.in", tmp_path / "ref", {"steps": 4000, "steps2": 2000, "every": 1000}, ranks=2)
+    reference = thermo_tables(screen)[-1]
+    run("settle.in", tmp_path / "rst", {"steps": 4000, "every": 1000, "write_restart": 1,
+                                       "restart_out": "settle.restart"}, ranks=2)
+    screen, _ = run("settle_continue.in", tmp_path / "rst", {"steps": 2000, "every": 1000,
+                                                            "restart_in": "settle.restart"}, ranks=2)
+    restarted = thermo_tables(screen)[-1]
+    assert "dropped" not in screen, "the history must fit the same pair coefficients"
+    for column in ("f_EPCONTACT_HISTORY[3]", "f_EPCONTACT_HISTORY[4]"):
+        assert restarted[column] == [0.0] * len(restarted[column]), column
+    # The restarted ranks own the same atoms in the same order only if read_restart lays them out as the run that
+    # wrote them did; measured: identical to the printed digits. A looser bound would still catch lost history.
+    for column in ("KinEng", "c_zmean", "f_EPCONTACT_HISTORY[2]"):
+        assert restarted[column] == pytest.approx(reference[column], rel=1e-9), column

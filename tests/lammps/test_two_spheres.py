@@ -1,0 +1,69 @@
+"""Two spheres collide head-on inside LAMMPS (pair_style epcontact). Expected values are independent of the pair
+style: Hertz's closed form, the library's own impact integrator called through the C ABI, and LAMMPS's built-in
+pair_style granular hertz/material."""
+import math
+
+import pytest
+
+from lammps_run import Abi, run, thermo_tables
+
+E, NU, RADIUS, DENSITY, V_REL, DT = 200e9, 0.3, 1e-3, 7850.0, 1.0, 3e-9
+MASS = 4.0 / 3.0 * math.pi * RADIUS**3 * DENSITY
+M_STAR, R_STAR = MASS / 2, RADIUS / 2
+E_STAR = E / (2 * (1 - NU**2))
+
+
+def collide(tmp_path, **variables):
+    screen, _ = run("two_spheres.in", tmp_path, dict(dict(E=E, nu=NU, radius=RADIUS, density=DENSITY, v_rel=V_REL,
+                                                          dt=DT), **variables))
+    t = thermo_tables(screen)[-1]
+    overlap = max(2 * RADIUS - g for g in t["v_gap"])
+    restitution = (t["v_vx2"][-1] - t["v_vx1"][-1]) / V_REL
+    return dict(max_force=max(t["v_fx2"]), max_overlap=overlap, restitution=restitution,
+                final_gap=t["v_gap"][-1])
+
+
+def test_hertz_matches_closed_form(tmp_path):
+    r = collide(tmp_path / "h", law="hertz")
+    # Hertz: δ_max = (15 m* v² / (16 E* √R*))^(2/5), F_max = 4/3 E* √R* δ_max^(3/2), e = 1.
+    d_max = (15 * M_STAR * V_REL**2 / (16 * E_STAR * math.sqrt(R_STAR))) ** 0.4
+    f_max = 4.0 / 3.0 * E_STAR * math.sqrt(R_STAR) * d_max**1.5
+    assert r["final_gap"] > 2 * RADIUS, "the spheres must have separated"
+    assert r["max_overlap"] == pytest.approx(d_max, rel=1e-5)  # sampled every dt ≈ t_contact/2000
+    assert r["max_force"] == pytest.approx(f_max, rel=1e-5)
+    assert r["restitution"] == pytest.approx(1.0, abs=1e-6)
+
+
+def test_hertz_equals_lammps_granular_hertz_material(tmp_path):
+    ours = collide(tmp_path / "ours", law="hertz")
+    theirs = collide(tmp_path / "granular", model="granular")
+    # Same trajectory up to round-off: the two codes evaluate 4/3 E* √(R* δ) δ in different orders.
+    assert ours["max_force"] == pytest.approx(theirs["max_force"], rel=1e-12)
+    assert ours["max_overlap"] == pytest.approx(theirs["max_overlap"], rel=1e-12)
+    assert ours["restitution"] == pytest.approx(theirs["restitution"], rel=1e-12)
+
+
+@pytest.mark.parametrize("law,sy", [("hertz", 1e9), ("thornton", 0.3e9), ("thornton", 0.1e9)])
+def test_matches_library_impact_integrator(tmp_path, law, sy):
+    r = collide(tmp_path / f"{law}{sy:g}", law=law, sy=sy, steps=8000)  # plastic contacts last longer
+    abi = Abi()
+    handle = abi.law(law, E, NU, sy)
+    ref = abi.normal_impact(handle, R_STAR, M_STAR, V_REL, DT)
+    abi.destroy(handle)
+    # Both are velocity Verlet with the same dt; they differ only in where the contact starts within a step, an
+    # O((dt/t_c)^2) ≈ 1e-6 effect.
+    assert r["restitution"] == pytest.approx(ref.restitution, rel=5e-6)  # measured <= 6e-7
+    assert r["max_overlap"] == pytest.approx(ref.max_overlap, rel=5e-6)
+    assert r["max_force"] == pytest.approx(ref.max_force, rel=5e-6)
+    if law == "thornton":
+        assert r["restitution"] < 0.95, "this impact must be plastic"
+
+
+def test_scene_file_gives_the_same_law(tmp_path):
+    # pair_coeff * * scene FILE steel: the scene's steel–steel law is Thornton with E, ν, σ_y of steel_scene.json,
+    # the same law as pair_coeff 1 1 thornton 200e9 0.3 0.3e9: the same trajectory, bit for bit.
+    from lammps_run import INPUTS
+    by_scene = collide(tmp_path / "scene", model="scene", scene_file=INPUTS / "steel_scene.json", steps=8000)
+    by_coeff = collide(tmp_path / "coeff", law="thornton", sy=0.3e9, steps=8000)
+    assert by_scene == by_coeff
+    assert by_scene["restitution"] < 0.95
