@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 bash .ci/install-deps.sh >/dev/null
 build=${EPC_BUILD_DIR:-build}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" -j"$(nproc)" --target epcontact_cli >/dev/null
+cmake --build "$build" -j"$(nproc)" --target epcontact_cli epcontact_static >/dev/null
 cli="$build/capi/epcontact"
 out=${EPC_DEMO_OUT:-demo-output}
 mkdir -p "$out"
@@ -36,8 +36,19 @@ for material in steel mcc; do
     column -t -s, "$out/restitution_${material}_${law}.csv"
   done
 done
-if [ -x "$build/venv/bin/python" ] && "$build/venv/bin/python" -c "import epcontact" 2>/dev/null; then
-  "$build/venv/bin/python" -m epcontact.demo "$out" || true
+# Plots: the Python package (a wheel of the same compiled library) in a venv of the build tree.
+venv="$build/demo-venv"
+if ! "$venv/bin/python" -c "import epcontact" 2>/dev/null; then
+  echo
+  echo "building the Python wheel for the plots (once) ..."
+  rm -rf "$build/demo-wheel" "$venv"
+  EPC_STATIC_LIBRARY="$(realpath "$build/capi/libepcontact.a")" \
+    /usr/bin/python3 -m pip wheel -q --no-build-isolation --no-deps -w "$build/demo-wheel" python/ >/dev/null
+  /usr/bin/python3 -m venv --system-site-packages "$venv"
+  "$venv/bin/pip" install -q --no-index --no-deps "$build"/demo-wheel/epcontact-*.whl
 fi
+echo
+echo "figures:"
+"$venv/bin/python" -m epcontact.plot "$out"
 echo
 echo "CSV files written to $out/"

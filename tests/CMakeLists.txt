@@ -1,6 +1,6 @@
 # Tests: GoogleTest for C++, plain C for the ABI, and one folder per area (each with its own CMakeLists.txt).
 # Labels: every test carries at least one of core, capi, cli, install, effects, laws, stress, fortran, python, abi,
-# examples, fem, peer, bench, lammps.
+# examples, fem, peer, bench, lammps, fuzz.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 

@@ -16,6 +16,9 @@ struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// A value as the user typed it, round-trippable ("1e-09", not "0.000000").
+std::string show(double value);
+
 // Throws UsageError with the C library's message if status is not EPC_OK.
 void check(int32_t status, const std::string& context);
 

@@ -62,7 +62,7 @@ void curve(const PairOptions& pair, const std::string& path_text, int points_per
 }
 
 void restitution(const PairOptions& pair, double density, const std::string& velocities_text, double time_step) {
-    if (!(std::isfinite(density) && density > 0)) throw UsageError("--density " + std::to_string(density) + ": must be > 0");
+    if (!(std::isfinite(density) && density > 0)) throw UsageError("--density " + show(density) + ": must be > 0");
     const Law law(pair.config());
     const double radius = pair.effective_radius();
     const double mass1 = density * 4.0 / 3.0 * M_PI * std::pow(pair.radius, 3);
@@ -76,7 +76,7 @@ void restitution(const PairOptions& pair, double density, const std::string& vel
     for (double v : velocities) {
         epc_impact_result r{};
         r.struct_size = sizeof r;
-        check(epc_normal_impact(law.handle, radius, mass, v, time_step, &r), "--velocities " + std::to_string(v));
+        check(epc_normal_impact(law.handle, radius, mass, v, time_step, &r), "--velocities " + show(v));
         std::printf("%.17g,%.17g,%.17g,%.17g,%.17g\n", v, r.restitution, r.max_overlap, r.max_force, r.contact_time);
     }
 }

@@ -1,8 +1,15 @@
 #include <cmath>
+#include <cstdio>
 
 #include "cli.hpp"
 
 namespace epcontact::cli {
+
+std::string show(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", value);
+    return text;
+}
 
 void check(int32_t status, const std::string& context) {
     if (status != EPC_OK) throw UsageError(context + ": " + epc_last_error());
@@ -43,7 +50,7 @@ epc_law_config PairOptions::config() const {
 }
 
 double PairOptions::effective_radius() const {
-    if (!(std::isfinite(radius) && radius > 0)) throw UsageError("--radius " + std::to_string(radius) + ": must be > 0");
+    if (!(std::isfinite(radius) && radius > 0)) throw UsageError("--radius " + show(radius) + ": must be > 0");
     if (flat()) return radius;
     double r = 0;
     check(epc_effective_radius(radius, radius2 > 0 ? radius2 : radius, &r), "--radius2");

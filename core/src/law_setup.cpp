@@ -22,6 +22,13 @@ void validate_material(const std::string& prefix, const Material& m, bool yields
         require_non_negative(prefix + ".yield_stress", m.yield_stress);
 }
 
+// Finite, >= 0 and <= limit.
+void require_at_most(const std::string& name, double value, double limit) {
+    require_non_negative(name, value);
+    if (value > limit)
+        fail(Status::invalid_argument, name + " = " + format_value(value) + ": must be <= " + format_value(limit));
+}
+
 }  // namespace
 
 void validate_setup(const LawSetup& setup, bool yields) {
@@ -30,10 +37,12 @@ void validate_setup(const LawSetup& setup, bool yields) {
                                            ": must be EPC_BODY_SPHERE (1) or EPC_BODY_RIGID_FLAT (2)");
     validate_material("material1", setup.material1, yields);
     if (setup.second_body == SecondBody::sphere) validate_material("material2", setup.material2, yields);
+    // A_y is about 1.3–1.9 for real materials (von Mises first yield); [0.1, 10] leaves room for fitted values while
+    // keeping the laws' fits (Jackson–Green, Kogut–Etsion junctions) inside the range where they are defined.
     const double a = setup.yield_pressure_factor;
-    if (!(std::isfinite(a) && a >= 0.0 && a <= 10.0))
+    if (!(std::isfinite(a) && (a == 0.0 || (a >= 0.1 && a <= 10.0))))
         fail(Status::invalid_argument,
-             "yield_pressure_factor = " + format_value(a) + ": must be 0 (project default) or in (0, 10]");
+             "yield_pressure_factor = " + format_value(a) + ": must be 0 (project default) or in [0.1, 10]");
     if (setup.parameter_count < 0 || setup.parameter_count > max_law_parameters)
         fail(Status::invalid_argument, "parameter_count = " + std::to_string(setup.parameter_count) +
                                            ": must be in [0, " + std::to_string(max_law_parameters) + "]");
@@ -45,9 +54,10 @@ void validate_setup(const LawSetup& setup, bool yields) {
                                   "tangential 2, rolling 4)");
     if ((e.effects & damping) && !(std::isfinite(e.restitution) && e.restitution > 0.0 && e.restitution <= 1.0))
         fail(Status::invalid_argument, "restitution = " + format_value(e.restitution) + ": must be in (0, 1]");
-    if (e.effects & tangential) require_non_negative("friction_coefficient", e.friction_coefficient);
+    // Upper bounds: beyond them products such as μ F_n overflow; no real contact comes near them.
+    if (e.effects & tangential) require_at_most("friction_coefficient", e.friction_coefficient, 1e3);
     if (e.effects & rolling) {
-        require_non_negative("rolling_friction", e.rolling_friction);
+        require_at_most("rolling_friction", e.rolling_friction, 1e3);
         if (e.rolling_model != rolling_constant_torque && e.rolling_model != rolling_epsd)
             fail(Status::invalid_argument, "rolling_model = " + std::to_string(e.rolling_model) +
                                                ": must be EPC_ROLLING_CONSTANT_TORQUE (1) or EPC_ROLLING_EPSD (2)");

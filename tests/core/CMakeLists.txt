@@ -9,4 +9,6 @@ add_executable(epc_core_tests
 )
 target_link_libraries(epc_core_tests PRIVATE epcontact GTest::gtest_main)
 target_compile_options(epc_core_tests PRIVATE -Wall -Wextra)
-gtest_discover_tests(epc_core_tests PROPERTIES LABELS "core;capi" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(epc_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+# They test the C ABI as much as the core: label every test of this folder capi too.
+set_property(DIRECTORY APPEND PROPERTY LABELS capi)

@@ -16,7 +16,8 @@
  *   - Counts and strides are int64_t. Strides are in elements (doubles), not bytes.
  *
  * Conventions (see README and the models spec): the overlap δ ≥ 0 is the total approach of the two centres;
- * a negative overlap is separation (force 0), not an error. The force is the repulsive normal force, ≥ 0.
+ * a negative overlap is separation (force 0), not an error. The force is the repulsive normal force, ≥ 0, with two
+ * documented exceptions: `luding` with a cohesion stiffness (opt-in adhesion), and damping without limit_damping.
  * Effective radius R* (1/R* = 1/R1 + 1/R2; a sphere on a flat: R* = R1) and effective mass m* are per
  * contact; the materials, and hence E* and the contact yield pressure p_y, belong to the law.
  *
@@ -119,7 +120,7 @@ typedef struct epc_law_config {
     epc_material material1;       /* the first sphere */
     epc_material material2;       /* the second sphere; ignored for EPC_BODY_RIGID_FLAT */
     double yield_pressure_factor; /* A_y in p_y = A_y σ_y. 0 selects the project default A_y(ν) = 1.295 exp(0.736 ν)
-                                     (Jackson & Green 2005); otherwise finite, in (0, 10]. For two deformable
+                                     (Jackson & Green 2005); otherwise finite, in [0.1, 10]. For two deformable
                                      bodies p_y is the smaller of the two bodies' A_y σ_y (the softer yields). */
     int32_t parameter_count;      /* how many of parameters[] are set; the rest take the law's defaults */
     int32_t effects;              /* bit set of EPC_EFFECT_*; 0 = the bare normal law */
@@ -262,7 +263,8 @@ typedef struct epc_batch {
     int64_t state_slot_stride;
     int64_t state_contact_stride;
     double* force; /* out, required: the total normal force (elastic–plastic + damping); ≥ 0 except for a law with
-                      damping and limit_damping = 0, whose dashpot may pull while the contact opens */
+                      damping and limit_damping = 0, whose dashpot may pull while the contact opens, and `luding`
+                      with a cohesion stiffness (opt-in adhesion) */
     int64_t force_stride;
     double* stiffness; /* out, NULL = skip: dF/dδ of the normal law */
     int64_t stiffness_stride;

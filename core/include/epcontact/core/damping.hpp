@@ -22,7 +22,8 @@ inline double damping_factor_from_restitution(double restitution) {
 
 inline double damped_normal_force(const EffectParameters& e, const NormalResponse& normal, const ContactInput& in) {
     if (normal.force <= 0.0) return 0.0;
-    const double viscous = e.damping_factor * std::sqrt(normal.stiffness * in.effective_mass) * in.overlap_rate;
+    // √S √m rather than √(S m): the product of a huge stiffness and mass would overflow.
+    const double viscous = e.damping_factor * std::sqrt(normal.stiffness) * std::sqrt(in.effective_mass) * in.overlap_rate;
     return e.limit_damping ? std::fmax(0.0, normal.force + viscous) : normal.force + viscous;
 }
 

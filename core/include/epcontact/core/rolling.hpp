@@ -31,7 +31,7 @@ struct RollingResistance {
             (void)s;
             (void)offset;
             (void)normal;
-            const double magnitude = roll.norm();
+            const double magnitude = roll.stableNorm();
             // No torque without a compressive normal force (a pulling dashpot gives no rolling resistance).
             return magnitude > 0.0 && normal_force > 0.0 ? Vec3(-limit / magnitude * roll) : Vec3::Zero();
         } else {
@@ -43,7 +43,7 @@ struct RollingResistance {
                 const double radius = in.effective_radius;
                 const double stiffness = 2.25 * normal.stiffness * e.rolling_friction * e.rolling_friction * radius * radius;
                 torque -= stiffness * roll;
-                const double magnitude = torque.norm();
+                const double magnitude = torque.stableNorm();
                 if (magnitude > limit) torque *= limit / magnitude;
             }
             s[offset] = torque.x();

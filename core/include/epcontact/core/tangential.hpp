@@ -26,7 +26,7 @@ struct TangentialSpring {
     // Rotates a stored vector into the plane normal to n, keeping its magnitude.
     static Vec3 into_tangent_plane(const Vec3& stored, const Vec3& n) {
         const Vec3 projected = stored - stored.dot(n) * n;
-        const double old_norm = stored.norm(), new_norm = projected.norm();
+        const double old_norm = stored.stableNorm(), new_norm = projected.stableNorm();
         return new_norm > 0.0 ? Vec3(projected * (old_norm / new_norm)) : Vec3::Zero();
     }
 
@@ -43,7 +43,8 @@ struct TangentialSpring {
             if (a < previous_radius) force *= a / previous_radius;
             const Vec3 slip = in.tangential_increment - in.tangential_increment.dot(in.normal) * in.normal;
             force -= 8.0 * e.effective_shear_modulus * a * slip;
-            const double limit = e.friction_coefficient * normal_force, magnitude = force.norm();
+            // stableNorm: the squares of tiny (or huge) forces would underflow (overflow) and skip the Coulomb cap.
+            const double limit = e.friction_coefficient * normal_force, magnitude = force.stableNorm();
             if (magnitude > limit) force *= limit / magnitude;
         }
         s[offset] = force.x();

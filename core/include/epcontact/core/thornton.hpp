@@ -70,14 +70,18 @@ struct Thornton {
         if (!(overlap > 0.0)) return NormalResponse{};
         if (overlap >= s[max_overlap]) {
             const NormalResponse r = loading(p, effective_radius, overlap);
-            s[max_overlap] = overlap;
-            s[max_force] = r.force;
+            // A force that underflowed to 0 (denormal overlaps, absurdly small p_y) is no maximum worth keeping.
+            if (r.force > 0.0) {
+                s[max_overlap] = overlap;
+                s[max_force] = r.force;
+            }
             return r;
         }
         const double dmax = s[max_overlap], fmax = s[max_force];
         if (dmax <= p.yield_ratio * effective_radius)
             return hertz_response(p.pair.effective_modulus, effective_radius, overlap, Branch::elastic);
-        const double unloading_radius = effective_radius * hertz_force(p.pair.effective_modulus, effective_radius, dmax) / fmax;
+        // Divide first: R* · F_Hertz would underflow for tiny radii before the division brings it back.
+        const double unloading_radius = effective_radius * (hertz_force(p.pair.effective_modulus, effective_radius, dmax) / fmax);
         const double elastic_recovery = std::cbrt(fmax / hertz_constant(p.pair.effective_modulus, unloading_radius));
         const double residual_overlap = dmax - elastic_recovery * elastic_recovery;
         if (overlap <= residual_overlap) return NormalResponse{};

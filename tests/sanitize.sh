@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# Memory and undefined-behaviour checks (issue 10), about 6 minutes on 2 cores:
+#   asan      the whole test suite built with EPC_SANITIZE=ON (AddressSanitizer + UndefinedBehaviorSanitizer,
+#             -fno-sanitize-recover=all) in its own build directory, run by ctest, less the labels that cannot run
+#             under ASan (python: the extension would load into an uninstrumented interpreter; fem, peer, lammps:
+#             external programs; install: builds a downstream project against the library; bench: timings)
+#   valgrind  the C ABI tests (ctest labels core, capi, abi, effects, laws, fuzz: compiled programs calling the
+#             public header) of the ordinary build under valgrind memcheck (--leak-check=full), one run per test
+#             executable. A memcheck error exits 99 (--error-exitcode=99), so it is told apart from a test that
+#             fails on its own (reported too; the asan step shows which).
+#   fuzz      tests/fuzz/run_fuzz.sh, bounded to EPC_FUZZ_SECONDS (default 60)
+# Usage: bash tests/sanitize.sh [asan] [valgrind] [fuzz]      (no argument: all three, in this order)
+# Environment: EPC_BUILD_DIR (the ordinary build, default build; built if needed), EPC_SANITIZE_BUILD_DIR
+# (default build-sanitize), EPC_SANITIZE_EXCLUDE (ctest -LE regex), EPC_FUZZ_SECONDS.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+jobs=$(nproc)
+build=${EPC_BUILD_DIR:-build}
+sanitize_build=${EPC_SANITIZE_BUILD_DIR:-build-sanitize}
+exclude=${EPC_SANITIZE_EXCLUDE:-python|fem|peer|lammps|install|bench}
+steps=("$@")
+[ ${#steps[@]} -eq 0 ] && steps=(asan valgrind fuzz)
+python=/usr/bin/python3
+
+elapsed() { echo "sanitize: $1 took $(( $(date +%s) - $2 )) s"; }
+
+run_asan() {
+  local t0; t0=$(date +%s)
+  # Benchmarks and the LAMMPS example are left out of this build: timings mean nothing under ASan, and their
+  # ctests are excluded below anyway (bench, lammps), so building them would only cost CI time.
+  cmake -S . -B "$sanitize_build" -DCMAKE_BUILD_TYPE=Release -DEPC_SANITIZE=ON -DEPC_BUILD_BENCH=OFF \
+    -DEPC_SKIP_EXAMPLE_DIRS=lammps >/dev/null
+  cmake --build "$sanitize_build" -j"$jobs"
+  # detect_leaks: LeakSanitizer too; the stress suites run at full size (a few seconds under ASan).
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir "$sanitize_build" -j"$jobs" --output-on-failure --timeout 600 -LE "$exclude"
+  elapsed "ASan+UBSan ctest" "$t0"
+}
+
+run_valgrind() {
+  local t0; t0=$(date +%s)
+  if [ ! -f "$build/CMakeCache.txt" ]; then cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null; fi
+  cmake --build "$build" -j"$jobs"
+  # The executables behind the capi/abi ctests, each once: a GoogleTest binary runs whole (ctest runs it once per
+  # test case, which under valgrind would cost a start-up each), any other test runs its own command line.
+  local list; list=$(mktemp)
+  ctest --test-dir "$build" -L 'core|capi|abi|effects|laws|fuzz' --show-only=json-v1 | "$python" -c '
+import json, shlex, sys
+seen = set()
+for t in json.load(sys.stdin)["tests"]:
+    cmd = t.get("command") or []
+    if not cmd or cmd[0].endswith(("python3", "python", "sh", "bash", "cmake", "ctest")):
+        continue  # scripts: nothing of ours to check under memcheck
+    props = {p["name"]: p["value"] for p in t.get("properties", [])}
+    gtest = any(a.startswith("--gtest_filter") for a in cmd)
+    key = cmd[0] if gtest else tuple(cmd)
+    if key in seen:
+        continue
+    seen.add(key)
+    run = [cmd[0]] if gtest else cmd
+    env = " ".join(shlex.quote(e) for e in props.get("ENVIRONMENT", []))
+    cwd = props.get("WORKING_DIRECTORY", ".")
+    print(shlex.quote(cwd) + "\x1f" + env + "\x1f" + " ".join(shlex.quote(a) for a in run))  # \x1f: empty fields survive
+' > "$list"
+  local memcheck=0 failing=0 count=0 cwd env cmd status
+  while IFS=$'\x1f' read -r cwd env cmd; do
+    count=$((count + 1))
+    echo "sanitize: valgrind $cmd"
+    status=0
+    (cd "$cwd" && eval "env EPC_STRESS_SCALE=0.01 $env valgrind -q --error-exitcode=99 --leak-check=full \
+        --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect $cmd" >/dev/null) || status=$?
+    if [ "$status" -eq 99 ]; then
+      echo "sanitize: valgrind found memory errors in: $cmd" >&2
+      memcheck=$((memcheck + 1))
+    elif [ "$status" -ne 0 ]; then
+      echo "sanitize: (test failures, no memory error, under valgrind: $cmd)" >&2
+      failing=$((failing + 1))
+    fi
+  done < "$list"
+  rm -f "$list"
+  echo "sanitize: valgrind ran $count executables: $memcheck with memory errors, $failing with failing tests"
+  elapsed "valgrind" "$t0"
+  [ "$memcheck" -eq 0 ] && [ "$failing" -eq 0 ]
+}
+
+run_fuzz() {
+  local t0; t0=$(date +%s)
+  bash tests/fuzz/run_fuzz.sh "${EPC_FUZZ_SECONDS:-60}"
+  elapsed "fuzzing" "$t0"
+}
+
+for step in "${steps[@]}"; do
+  case "$step" in
+    asan) run_asan ;;
+    valgrind) run_valgrind ;;
+    fuzz) run_fuzz ;;
+    *) echo "sanitize: unknown step $step (asan, valgrind, fuzz)" >&2; exit 2 ;;
+  esac
+done
