@@ -33,7 +33,9 @@ run_asan() {
     -DEPC_SKIP_EXAMPLE_DIRS=lammps >/dev/null
   cmake --build "$sanitize_build" -j"$jobs"
   # detect_leaks: LeakSanitizer too; the stress suites run at full size (a few seconds under ASan).
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+  # No strict_string_checks: libgfortran hands strndup() Fortran strings that carry their length and no NUL,
+  # which that option reports as overflows (a false positive in every Fortran test).
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir "$sanitize_build" -j"$jobs" --output-on-failure --timeout 600 -LE "$exclude"
   elapsed "ASan+UBSan ctest" "$t0"

@@ -58,6 +58,11 @@ add_test(NAME abi.compliance_detects_breaks
           ${CMAKE_CURRENT_BINARY_DIR}/compliance_selftest)
 set_tests_properties(abi.api_table abi.table_markers abi.exports abi.soname abi.c99_header abi.compliance
                      abi.compliance_detects_breaks PROPERTIES LABELS "abi" TIMEOUT 120)
+if(EPC_SANITIZE)
+  # A sanitized library has another register allocation and an ASan runtime that abi-dumper cannot load: its dump
+  # says nothing about the release ABI, which the ordinary build checks.
+  set_tests_properties(abi.compliance abi.compliance_detects_breaks PROPERTIES DISABLED TRUE)
+endif()
 
 # ---- dlopen users: examples/user_subroutine -----------------------------------------------------------------------
 if(NOT TARGET epc_usub_host)
