@@ -16,6 +16,29 @@ double hertz_contact_time(double effective_modulus, double effective_radius, dou
                             0.2);
 }
 
+namespace {
+
+// t/2000 with t the shorter of the Hertz duration and the half period π √(m*/k) of the law's stiffness k at the
+// Hertz maximum overlap: a law much stiffer than Hertz (a linear spring with a large stiffness) would otherwise be
+// integrated beyond Verlet's stability limit, and a plastic law (softer) keeps the Hertz resolution.
+template <class C, class Parameters>
+double automatic_time_step(const AnyLaw& law, const Parameters& p, double radius, double mass, double velocity) {
+    const double hertz_time = hertz_contact_time(p.pair.effective_modulus, radius, mass, velocity);
+    double probe = std::pow(15.0 * mass * velocity * velocity / (16.0 * p.pair.effective_modulus * std::sqrt(radius)), 0.4);
+    probe = std::min(probe, law.max_overlap_ratio * radius);
+    typename C::State fresh{};
+    ContactInput in;
+    in.overlap = probe;
+    in.effective_radius = radius;
+    in.effective_mass = mass;
+    in.normal = Vec3(0.0, 0.0, 1.0);
+    const double stiffness = C::update(p, law.effect_parameters, in, fresh).normal.stiffness;
+    const double spring_time = stiffness > 0.0 ? M_PI * std::sqrt(mass / stiffness) : hertz_time;
+    return std::min(hertz_time, spring_time) / 2000.0;
+}
+
+}  // namespace
+
 ImpactResult normal_impact(const AnyLaw& law, double effective_radius, double effective_mass,
                            double impact_velocity, double time_step, std::int64_t max_steps) {
     require_positive("effective_radius", effective_radius);
@@ -27,9 +50,8 @@ ImpactResult normal_impact(const AnyLaw& law, double effective_radius, double ef
         using C = decltype(composite);
         ImpactResult result;
         result.time_step = time_step > 0.0 ? time_step
-                                           : hertz_contact_time(p.pair.effective_modulus, effective_radius,
-                                                                effective_mass, impact_velocity) /
-                                                 2000.0;
+                                           : automatic_time_step<C>(law, p, effective_radius, effective_mass,
+                                                                    impact_velocity);
         const double dt = result.time_step;
         typename C::State state{};
         ContactInput in;

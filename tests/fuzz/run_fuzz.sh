@@ -2,7 +2,8 @@
 # Fuzzes the C ABI with libFuzzer (issue 10): configures a clang build of the library with
 # -fsanitize=fuzzer-no-link,address,undefined, builds tests/fuzz/epc_fuzz_capi only, and runs it.
 #   tests/fuzz/run_fuzz.sh [SECONDS]      default $EPC_FUZZ_SECONDS or 60 (CI); e.g. 3600 on demand
-# Environment: EPC_FUZZ_BUILD_DIR (default build-fuzz), EPC_FUZZ_JOBS (parallel fuzzing processes, default 1).
+# Environment: EPC_FUZZ_BUILD_DIR (default build-fuzz), EPC_FUZZ_JOBS (parallel fuzzing processes, default 1),
+# EPC_FUZZ_SEED (default a fixed seed; 0 = random).
 # New interesting inputs go to $EPC_FUZZ_BUILD_DIR/corpus (not committed). A crash input is written to
 # $EPC_FUZZ_BUILD_DIR/artifacts/: copy it to tests/fuzz/regressions/ so ctest fuzz.regressions replays it.
 set -euo pipefail
@@ -10,6 +11,9 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${EPC_FUZZ_BUILD_DIR:-$root/build-fuzz}
 seconds=${1:-${EPC_FUZZ_SECONDS:-60}}
 jobs=${EPC_FUZZ_JOBS:-1}
+# A fixed seed by default, so that the bounded CI run explores the same inputs every time (a failure there is
+# reproducible); EPC_FUZZ_SEED=0 lets libFuzzer pick one, as a longer run on demand should.
+seed=${EPC_FUZZ_SEED:-20261213}
 
 # Only tests/fuzz is configured: the other test folders are not needed for this one target.
 skip=()
@@ -30,7 +34,7 @@ parallel=()
 [ "$jobs" -gt 1 ] && parallel=(-jobs="$jobs" -workers="$jobs")
 status=0
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  "$build/tests/fuzz/epc_fuzz_capi" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
+  "$build/tests/fuzz/epc_fuzz_capi" -max_total_time="$seconds" -seed="$seed" -timeout=20 -rss_limit_mb=2048 \
   -print_final_stats=1 "${parallel[@]}" -artifact_prefix="$build/artifacts/" \
   "$build/corpus" "$root/tests/fuzz/corpus" "$root/tests/fuzz/regressions" || status=$?
 if [ "$status" -ne 0 ]; then

@@ -298,8 +298,9 @@ EPC_API int32_t epc_batch_update(const epc_law* law, const epc_batch* batch);
 /* ---------------------------------------------------------------------------------------------------------
  * A normal impact integrated with velocity Verlet (the same integrator the CLI and the bindings use).
  * Two bodies approach at impact_velocity (m/s, > 0); the contact starts at overlap 0 and ends when the force is
- * zero and the bodies separate. time_step = 0 chooses dt = t_H / 2000, with t_H the Hertz contact duration
- * 2.868 (m*² / (R* E*² v))^{1/5} at the impact velocity; else give dt > 0. Fails EPC_ERR_NO_CONVERGENCE
+ * zero and the bodies separate. time_step = 0 chooses dt = min(t_H, π √(m* / k)) / 2000, with t_H the Hertz contact
+ * duration 2.868 (m*² / (R* E*² v))^{1/5} at the impact velocity and k the law's stiffness at the Hertz maximum
+ * overlap (a law much stiffer than Hertz stays resolved); else give dt > 0. Fails EPC_ERR_NO_CONVERGENCE
  * if the contact has not ended within 10^8 steps.
  * ------------------------------------------------------------------------------------------------------- */
 typedef struct epc_impact_result {
