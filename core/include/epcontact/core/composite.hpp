@@ -43,11 +43,12 @@ struct Composite {
         NormalState normal{};
         for (int k = 0; k < Law::state_size; ++k) normal[k] = s[k];
         Law::check_state(p, radius, normal);
-        // A bound far above any real force or torque, so that rotating and capping the stored vector cannot overflow.
+        // Finite and at most 1e300 in magnitude: updates never store more (the Coulomb and rolling caps bound them by
+        // μ F_n and μ_r R* F_n), and rotating or capping a stored vector below that cannot overflow (stable norms).
         for (int k = Law::state_size; k < state_size; ++k)
-            if (!(std::fabs(s[k]) <= 1e100))
+            if (!(std::fabs(s[k]) <= 1e300))
                 fail(Status::invalid_state, "state slot " + std::to_string(k) + " (" + slot_name(k) + ") = " +
-                                                format_value(s[k]) + ": effect state must be finite, |value| <= 1e100");
+                                                format_value(s[k]) + ": effect state must be finite, |value| <= 1e300");
         if constexpr (has_tangential)
             if (s[tangential_offset + 3] < 0.0)
                 fail(Status::invalid_state, "previous_contact_radius_m = " + format_value(s[tangential_offset + 3]) +
