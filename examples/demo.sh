@@ -22,9 +22,13 @@ mcc_density=1500
 for material in steel mcc; do
   declare -n flags=$material
   density_var=${material}_density
+  # The path in metres, from the Hertz yield overlap δ_y of Eq. 2 (Thornton's), so that the linear laws, which have
+  # no yield overlap of their own, follow the same path.
+  dy=$("$cli" curve --law thornton "${flags[@]}" --path "0,1dy" --points-per-segment 1 | tail -n 1 | cut -d, -f1)
+  path=$(awk -v d="$dy" 'BEGIN { printf "0,%.17g,0,%.17g", 50 * d, 75 * d }')
   for law in $("$cli" laws | tail -n +2 | cut -d, -f1); do
     [ "$law" = hertz ] && continue
-    "$cli" curve --law "$law" "${flags[@]}" --path "0,50dy,0,75dy" --points-per-segment 100 \
+    "$cli" curve --law "$law" "${flags[@]}" --path "$path" --points-per-segment 100 \
       > "$out/curve_${material}_${law}.csv"
     "$cli" restitution --law "$law" "${flags[@]}" --density "${!density_var}" \
       --velocities "0.001,0.01,0.1,1,10" > "$out/restitution_${material}_${law}.csv"

@@ -14,6 +14,8 @@ jobs=${EPC_FUZZ_JOBS:-1}
 # A fixed seed by default, so that the bounded CI run explores the same inputs every time (a failure there is
 # reproducible); EPC_FUZZ_SEED=0 lets libFuzzer pick one, as a longer run on demand should.
 seed=${EPC_FUZZ_SEED:-20261213}
+# -timeout=300: an impact of a very soft law at a fine explicit time step may run to the library's own cap of 10^8
+# steps (EPC_ERR_NO_CONVERGENCE), which under the sanitizers takes tens of seconds: slow, bounded, not a hang.
 
 # Only tests/fuzz is configured: the other test folders are not needed for this one target.
 skip=()
@@ -34,7 +36,7 @@ parallel=()
 [ "$jobs" -gt 1 ] && parallel=(-jobs="$jobs" -workers="$jobs")
 status=0
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  "$build/tests/fuzz/epc_fuzz_capi" -max_total_time="$seconds" -seed="$seed" -timeout=20 -rss_limit_mb=2048 \
+  "$build/tests/fuzz/epc_fuzz_capi" -max_total_time="$seconds" -seed="$seed" -timeout=300 -rss_limit_mb=2048 \
   -print_final_stats=1 "${parallel[@]}" -artifact_prefix="$build/artifacts/" \
   "$build/corpus" "$root/tests/fuzz/corpus" "$root/tests/fuzz/regressions" || status=$?
 if [ "$status" -ne 0 ]; then
