@@ -70,12 +70,15 @@ struct Luding {
         Parameters p;
         p.loading = linear_loading_stiffness(setup, name, 0, parameter_names[0], p.pair);
         p.max_ratio = parameter_or(setup, 1, 5.0);
-        if (!(p.max_ratio > 1.0)) fail_parameter(name, 1, parameter_names[1], p.max_ratio, "k2max/k1 must be > 1 (0 selects 5)");
+        // Upper bounds keep k2max, k_c and δ* finite (fuzzing: k2max/k1 = DBL_MAX gave an infinite stiffness).
+        if (!(p.max_ratio > 1.0 && p.max_ratio <= 1e6))
+            fail_parameter(name, 1, parameter_names[1], p.max_ratio, "k2max/k1 must be in (1, 1e6] (0 selects 5)");
         p.cohesion_ratio = parameter_or(setup, 2, 0.0);
-        if (!(p.cohesion_ratio >= 0.0)) fail_parameter(name, 2, parameter_names[2], p.cohesion_ratio, "k_c/k1 must be >= 0");
+        if (!(p.cohesion_ratio >= 0.0 && p.cohesion_ratio <= 1e6))
+            fail_parameter(name, 2, parameter_names[2], p.cohesion_ratio, "k_c/k1 must be in [0, 1e6]");
         p.plasticity_depth = parameter_or(setup, 3, 0.05);
-        if (!(p.plasticity_depth > 0.0))
-            fail_parameter(name, 3, parameter_names[3], p.plasticity_depth, "phi_f must be > 0 (0 selects 0.05)");
+        if (!(p.plasticity_depth > 0.0 && p.plasticity_depth <= 1.0))
+            fail_parameter(name, 3, parameter_names[3], p.plasticity_depth, "phi_f must be in (0, 1] (0 selects 0.05)");
         return p;
     }
 
