@@ -12,4 +12,7 @@ target_include_directories(epcontact_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/calibration>)
 target_link_libraries(epcontact_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
-target_compile_options(epcontact_core PRIVATE -Wall -Wextra -Wpedantic)
+# -fno-math-errno: the laws never read errno, and without it every std::sqrt carries a compare-and-call fallback
+# into libm that blocks if-conversion of the branch-light kernels (results are unchanged: it only drops errno).
+set(EPC_KERNEL_OPTIONS -fno-math-errno CACHE INTERNAL "compile options of every translation unit that instantiates a law")
+target_compile_options(epcontact_core PRIVATE -Wall -Wextra -Wpedantic ${EPC_KERNEL_OPTIONS})

@@ -51,6 +51,28 @@ struct BatchView {
 
 std::string indexed(const char* array, std::int64_t i);
 
+// The acceptance tests of check_contact_inputs and check_effect_inputs without their messages. Written with & so
+// that the batch's first validation pass has no data-dependent branches: a valid batch (the normal case) costs one
+// read of its inputs; only an invalid one is scanned again, contact by contact, for the message.
+inline bool contact_inputs_valid(const AnyLaw& law, double overlap, double effective_radius) noexcept {
+    return std::isfinite(effective_radius) & (effective_radius > 0.0) & std::isfinite(overlap) &
+           !(overlap > law.max_overlap_ratio * effective_radius);
+}
+
+template <class C>
+bool effect_inputs_valid(const ContactInput& in) noexcept {
+    bool valid = true;
+    if constexpr (C::has_damping)
+        valid &= std::isfinite(in.effective_mass) & (in.effective_mass > 0.0) & std::isfinite(in.overlap_rate);
+    if constexpr (C::has_tangential || C::has_rolling) {
+        const double norm = in.normal.norm();
+        valid &= std::isfinite(norm) & (std::fabs(norm - 1.0) <= 1e-6);
+    }
+    if constexpr (C::has_tangential) valid &= in.tangential_increment.allFinite();
+    if constexpr (C::has_rolling) valid &= in.rotation_increment.allFinite();
+    return valid;
+}
+
 // Checks one contact's overlap and radius; used by every path.
 inline void check_contact_inputs(const AnyLaw& law, double overlap, double effective_radius, std::int64_t i) {
     if (!(std::isfinite(effective_radius) && effective_radius > 0.0))
@@ -111,10 +133,19 @@ void load_state(const BatchView& b, std::int64_t i, typename C::State& s) {
     for (int k = 0; k < C::state_size; ++k) s[k] = b.state[k * b.state_slot_stride + i * b.state_contact_stride];
 }
 
-// Validates everything first: nothing is written unless every contact is valid.
+// Validates everything first: nothing is written unless every contact is valid. The fast pass decides; the slow
+// pass (only for an invalid batch) finds the first offending contact and throws its message.
 template <class C, class Parameters>
 void validate_batch(const AnyLaw& law, const Parameters& p, const BatchView& b) {
     typename C::State s{};
+    bool valid = true;
+    for (std::int64_t i = 0; i < b.count; ++i) {
+        const ContactInput in = load_input<C>(b, i);
+        load_state<C>(b, i, s);
+        valid &= contact_inputs_valid(law, in.overlap, in.effective_radius) & effect_inputs_valid<C>(in) &
+                 C::state_valid(p, in.effective_radius, s);
+    }
+    if (valid) return;
     for (std::int64_t i = 0; i < b.count; ++i) {
         const ContactInput in = load_input<C>(b, i);
         check_contact_inputs(law, in.overlap, in.effective_radius, i);
@@ -128,8 +159,10 @@ void validate_batch(const AnyLaw& law, const Parameters& p, const BatchView& b) 
     }
 }
 
+// flatten: the law's update is inlined into the loop, so outputs the caller did not ask for are not stored through
+// a call boundary and the per-contact call overhead disappears.
 template <class C, class Parameters>
-void run_batch(const Parameters& p, const EffectParameters& e, const BatchView& b) noexcept {
+[[gnu::flatten]] void run_batch(const Parameters& p, const EffectParameters& e, const BatchView& b) noexcept {
     typename C::State s{};
     for (std::int64_t i = 0; i < b.count; ++i) {
         load_state<C>(b, i, s);

@@ -39,6 +39,16 @@ struct Composite {
 
     static_assert(has_rolling || Rolling == rolling_none, "a rolling model without the rolling effect");
 
+    // The acceptance test of check_state without its messages, for the batch's branch-free validation pass.
+    static bool state_valid(const typename Law::Parameters& p, double radius, const State& s) noexcept {
+        NormalState normal{};
+        for (int k = 0; k < Law::state_size; ++k) normal[k] = s[k];
+        bool valid = Law::state_valid(p, radius, normal);
+        for (int k = Law::state_size; k < state_size; ++k) valid &= std::fabs(s[k]) <= 1e300;
+        if constexpr (has_tangential) valid &= s[tangential_offset + 3] >= 0.0;
+        return valid;
+    }
+
     static void check_state(const typename Law::Parameters& p, double radius, const State& s) {
         NormalState normal{};
         for (int k = 0; k < Law::state_size; ++k) normal[k] = s[k];

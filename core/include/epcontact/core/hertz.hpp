@@ -50,6 +50,7 @@ struct Hertz {
 
     static Parameters make(const LawSetup& setup) { return Parameters{pair_properties(setup, yields)}; }
 
+    static bool state_valid(const Parameters&, double, const State&) noexcept { return true; }
     static void check_state(const Parameters&, double, const State&) {}
 
     static NormalResponse update(const Parameters& p, double effective_radius, double overlap, State&) {

@@ -53,6 +53,7 @@
 #include "epcontact/core/hertz.hpp"
 #include "epcontact/core/law_parameters.hpp"
 #include "epcontact/core/law_setup.hpp"
+#include "epcontact/core/max_overlap_state.hpp"
 #include "epcontact/core/material.hpp"
 #include "epcontact/core/response.hpp"
 #include "epcontact/core/unloading_curve.hpp"
@@ -125,10 +126,9 @@ struct JacksonGreen {
         return p;
     }
 
-    static void check_state(const Parameters&, double, const State& s) {
-        if (!(std::isfinite(s[max_overlap]) && s[max_overlap] >= 0.0))
-            fail(Status::invalid_state,
-                 "jackson_green state max_overlap_m = " + format_value(s[max_overlap]) + ": must be finite and >= 0");
+    static bool state_valid(const Parameters&, double, const State& s) noexcept { return max_overlap_valid(s[max_overlap]); }
+    static void check_state(const Parameters& p, double radius, const State& s) {
+        if (!state_valid(p, radius, s)) fail_max_overlap_state(name, s[max_overlap]);
     }
 
     // The virgin loading curve at δ > 0.

@@ -70,6 +70,8 @@ struct Rathbone {
         double load_a, load_b;
         double residual_c, residual_p, residual_q, residual_k;
         double shape_w_inf, shape_w_k, shape_k;
+        double root_yield_ratio;   // √(δ_y / R*): a = R* √(δ_y/R*) √x
+        double yield_stiffness_factor; // F_y / (δ_y R*)
         double epsilon;            // δ_y/R of the sphere-on-flat problem of the yielding body
         double fitted_max_ratio;   // x_fit: turning points beyond it take ρ and w from x_fit
     };
@@ -84,6 +86,8 @@ struct Rathbone {
         p.pair = pair_properties(setup, yields);
         p.yield_ratio = yield_overlap_per_radius(p.pair.effective_modulus, p.pair.yield_pressure);
         p.yield_force_factor = (4.0 / 3.0) * p.pair.effective_modulus * p.yield_ratio * std::sqrt(p.yield_ratio);
+        p.root_yield_ratio = std::sqrt(p.yield_ratio);
+        p.yield_stiffness_factor = p.yield_force_factor / p.yield_ratio;
         const YieldingBody body = yielding_body(setup);
         const double lambda = std::log(body.plane_strain_modulus / body.yield_stress), nu = body.poisson_ratio;
         p.load_a = calibrated(RATHBONE_LOAD_A_C0, RATHBONE_LOAD_A_CLAM, RATHBONE_LOAD_A_CNU, lambda, nu);
@@ -106,26 +110,22 @@ struct Rathbone {
         return p;
     }
 
-    // Virgin curve. The rational form needs one square root and one division per step.
+    // Virgin curve at overlap ≥ 0: one square root and two divisions (x and 1/den). Written without branches:
+    // below yield t is clamped to 0, where shape = 1 and the form is Hertz's F_y x^{3/2} exactly.
     static NormalResponse loading(const Parameters& p, double radius, double overlap) {
-        const double yield_overlap = p.yield_ratio * radius;
-        const double yield_force = p.yield_force_factor * radius * radius;
-        const double x = overlap / yield_overlap, s = std::sqrt(x);
+        const double x = overlap / (p.yield_ratio * radius), s = std::sqrt(x);
+        const double t = x > 1.0 ? s - 1.0 : 0.0;
+        const double numerator = 1.0 + p.load_a * t, inverse_denominator = 1.0 / (numerator + p.load_b * t * t);
+        const double shape = numerator * inverse_denominator;  // F = F_y s³ · shape(t)
+        // d(shape)/dt = (a·den − num·(a + 2 b t))/den² = −b t (2 + a t)/den².
+        const double dshape = -p.load_b * t * (2.0 + p.load_a * t) * inverse_denominator * inverse_denominator;
         NormalResponse r;
-        r.contact_radius = std::sqrt(radius * yield_overlap) * s;  // √(R* δ)
-        if (x <= 1.0) {
-            r.force = yield_force * x * s;
-            r.stiffness = 1.5 * yield_force * s / yield_overlap;
-            r.branch = Branch::elastic;
-            return r;
-        }
-        const double t = s - 1.0, numerator = 1.0 + p.load_a * t, denominator = numerator + p.load_b * t * t;
-        const double shape = numerator / denominator;  // F = F_y s³ · shape(t)
-        // d(shape)/dt = (a·den − num·(a + 2 b t))/den² = −b t (2 + a t)/den²; dF/dδ = F_y/δ_y · dF̂/ds · 1/(2s).
-        const double dshape = -p.load_b * t * (2.0 + p.load_a * t) / (denominator * denominator);
-        r.force = yield_force * x * s * shape;
-        r.stiffness = yield_force / yield_overlap * (3.0 * x * shape + x * s * dshape) / (2.0 * s);
-        r.branch = Branch::plastic;
+        r.contact_radius = radius * p.root_yield_ratio * s;  // √(R* δ)
+        r.force = p.yield_force_factor * radius * radius * x * s * shape;
+        // dF/dδ = F_y/δ_y · d(s³ shape)/ds · ds/dx = F_y/δ_y · s (1.5 shape + 0.5 s dshape); Hertz's 1.5 F_y s/δ_y
+        // below yield. (No division by s, which may underflow to 0.)
+        r.stiffness = p.yield_stiffness_factor * radius * s * (1.5 * shape + 0.5 * s * dshape);
+        r.branch = x > 1.0 ? Branch::plastic : Branch::elastic;
         return r;
     }
 
@@ -141,43 +141,57 @@ struct Rathbone {
         return State{residual, w * max_force / recovery, (1.0 - w) * max_force / (recovery * std::sqrt(recovery))};
     }
 
-    static void check_state(const Parameters&, double, const State& s) {
-        const bool finite = std::isfinite(s[0]) && std::isfinite(s[1]) && std::isfinite(s[2]);
-        if (!finite || s[0] < 0.0 || s[1] < 0.0 || s[2] < 0.0 || (s[2] == 0.0 && s[1] > 0.0 && s[0] == 0.0))
+    // All finite and >= 0, and a force needs an overlap (& rather than &&: the batch's validation pass stays
+    // branch-free).
+    static bool state_valid(const Parameters&, double, const State& s) noexcept {
+        const bool finite = std::isfinite(s[0]) & std::isfinite(s[1]) & std::isfinite(s[2]);
+        return finite & (s[0] >= 0.0) & (s[1] >= 0.0) & (s[2] >= 0.0) & !((s[2] == 0.0) & (s[1] > 0.0) & (s[0] == 0.0));
+    }
+    static void check_state(const Parameters& p, double radius, const State& s) {
+        if (!state_valid(p, radius, s))
             fail(Status::invalid_state, std::string("rathbone state (") + slot_names[0] + " = " + format_value(s[0]) +
                                             ", " + slot_names[1] + " = " + format_value(s[1]) + ", " + slot_names[2] +
                                             " = " + format_value(s[2]) +
                                             "): all finite and >= 0, and a force needs an overlap");
     }
 
+    // Evaluates the virgin and the unloading curve for every contact and selects (the mode rule of the header
+    // comment); only the first step below a yielded maximum, once per unloading, computes the turning point.
+    // (Bitwise branch-free selection was measured slower here than the compiler's branches: 23.6 vs 16.8 ns.)
     static NormalResponse update(const Parameters& p, double radius, double overlap, State& s) {
-        if (!(overlap > 0.0)) return NormalResponse{};
-        if (s[2] == 0.0) {  // virgin mode: (δ_m, F_m)
-            if (overlap >= s[0]) {
-                const NormalResponse r = loading(p, radius, overlap);
-                s[0] = overlap;
-                s[1] = r.force;
-                return r;
-            }
-            // Below a maximum that never yielded the contact unloads along Hertz, i.e. the virgin curve itself.
-            if (s[0] <= p.yield_ratio * radius) return loading(p, radius, overlap);
+        const bool touching = overlap > 0.0;
+        const double depth = touching ? overlap : 0.0;
+        bool unloading_mode = s[2] > 0.0;
+        // Below a maximum that never yielded the contact unloads along Hertz, i.e. the virgin curve itself; a
+        // maximum whose force underflowed has nothing to unload either.
+        if (!unloading_mode && touching && overlap < s[0] && s[0] > p.yield_ratio * radius) {
             const State next = turning_point(p, radius, s[0], s[1]);
-            if (!(next[2] > 0.0)) return loading(p, radius, overlap);  // F_m underflowed: nothing to unload
-            s = next;
+            if (next[2] > 0.0) {
+                s = next;
+                unloading_mode = true;
+            }
         }
-        const double u = overlap - s[0];
-        if (!(u > 0.0)) return NormalResponse{};
-        const double root = std::sqrt(u);
+        const NormalResponse virgin = loading(p, radius, depth);
+        const double u = depth - s[0];
+        const bool on_unloading_curve = u > 0.0;
+        const double recovery = on_unloading_curve ? u : 0.0, root = std::sqrt(recovery);
+        const double unloading_force = recovery * (s[1] + s[2] * root);
+        const double unloading_stiffness = s[1] + 1.5 * s[2] * root;
+        // Re-loading past the maximum: the unloading curve rises above the virgin curve exactly at δ_m.
+        const bool rejoin = unloading_mode & touching & on_unloading_curve & (virgin.force <= unloading_force);
+        const bool new_maximum = !unloading_mode & touching & (overlap >= s[0]);
+        const bool on_virgin = touching & (!unloading_mode | rejoin);
+        const bool unloading = touching & unloading_mode & !rejoin & on_unloading_curve;
+        const bool store = new_maximum | rejoin;
+        s[0] = store ? depth : s[0];
+        s[1] = store ? virgin.force : s[1];
+        s[2] = rejoin ? 0.0 : s[2];
         NormalResponse r;
-        r.force = u * (s[1] + s[2] * root);
-        const NormalResponse virgin = loading(p, radius, overlap);
-        if (virgin.force <= r.force) {  // back on the virgin curve: a new maximum
-            s = State{overlap, virgin.force, 0.0};
-            return virgin;
-        }
-        r.stiffness = s[1] + 1.5 * s[2] * root;
-        r.contact_radius = r.stiffness / (2.0 * p.pair.effective_modulus);
-        r.branch = Branch::unloading;
+        r.force = on_virgin ? virgin.force : unloading ? unloading_force : 0.0;
+        r.stiffness = on_virgin ? virgin.stiffness : unloading ? unloading_stiffness : 0.0;
+        r.contact_radius = on_virgin ? virgin.contact_radius
+                                     : unloading ? unloading_stiffness / (2.0 * p.pair.effective_modulus) : 0.0;
+        r.branch = on_virgin ? virgin.branch : unloading ? Branch::unloading : Branch::separated;
         return r;
     }
 };

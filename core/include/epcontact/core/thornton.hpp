@@ -57,10 +57,16 @@ struct Thornton {
 
     // A force of 0 at a positive maximum is possible (a denormal overlap's Hertz force underflows), but only while
     // the maximum is elastic: a yielded maximum always carries F_max > 0, which the unloading radius divides by.
+    // Both finite and >= 0, and a yielded maximum needs a force (& rather than &&: no branches in the batch's
+    // validation pass).
+    static bool state_valid(const Parameters& p, double effective_radius, const State& s) noexcept {
+        const double dmax = s[max_overlap], fmax = s[max_force];
+        const bool finite = std::isfinite(dmax) & (dmax >= 0.0) & std::isfinite(fmax) & (fmax >= 0.0);
+        return finite & !((fmax > 0.0) & (dmax == 0.0)) & !((dmax > p.yield_ratio * effective_radius) & !(fmax > 0.0));
+    }
     static void check_state(const Parameters& p, double effective_radius, const State& s) {
         const double dmax = s[max_overlap], fmax = s[max_force];
-        const bool finite = std::isfinite(dmax) && dmax >= 0.0 && std::isfinite(fmax) && fmax >= 0.0;
-        if (!finite || (fmax > 0.0 && dmax == 0.0) || (dmax > p.yield_ratio * effective_radius && !(fmax > 0.0)))
+        if (!state_valid(p, effective_radius, s))
             fail(Status::invalid_state, "thornton state (max_overlap_m = " + format_value(dmax) +
                                             ", max_force_N = " + format_value(fmax) +
                                             "): both must be finite and >= 0, and a yielded maximum needs a force");
