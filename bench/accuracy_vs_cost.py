@@ -24,6 +24,7 @@ import cost  # noqa: E402
 import epc_ctypes  # noqa: E402
 import fem_cases  # noqa: E402
 import force_errors  # noqa: E402
+import readme_summary  # noqa: E402
 import report  # noqa: E402
 import restitution  # noqa: E402
 
@@ -55,6 +56,9 @@ def parse_args(argv):
     p.add_argument("--effects-min-time", type=float, default=0.05)
     p.add_argument("--reference-size", type=int, default=100000, help="contact count of the main table")
     p.add_argument("--history-mib", type=float, default=64.0)
+    p.add_argument("--readme", default=os.path.join(REPO, "README.md"),
+                   help="README whose generated table (between its markers) a full run rewrites")
+    p.add_argument("--no-readme", action="store_true", help="leave the README alone")
     p.add_argument("--quick", action="store_true", help="3 repetitions, 0.02 s, 10000 contacts (a smoke run)")
     args = p.parse_args(argv)
     if args.quick:
@@ -165,8 +169,14 @@ def main(argv=None):
                 "fem_dir": os.path.relpath(args.fem_dir, REPO), "repetitions": args.repetitions,
                 "min_time": args.min_time, "reference_size": args.reference_size,
                 "effects_repetitions": args.effects_repetitions, "effects_min_time": args.effects_min_time}
-    md, _, _ = report.write(args.out, laws, accuracy, cases, problems, laws_cost, effects_cost, settings, curves)
+    md, _, _, readme_text = report.write(args.out, laws, accuracy, cases, problems, laws_cost, effects_cost, settings,
+                                         curves)
     log(f"wrote {md}, accuracy_vs_cost.png, restitution.png")
+    if readme_text and not args.no_readme and not args.quick:
+        if readme_summary.update(args.readme, readme_text):
+            log(f"updated the accuracy-versus-cost table in {args.readme}")
+        else:
+            log(f"{args.readme} has no {readme_summary.BEGIN!r} marker: not updated")
     return 0
 
 

@@ -10,6 +10,7 @@ import os
 import numpy as np
 
 import cost as cost_mod
+import readme_summary
 
 TOLERANCES = (0.01, 0.02, 0.05, 0.10, 0.20, 0.50)
 NO_FEM = "no FEM data"
@@ -30,13 +31,25 @@ def worst(values):
 
 # ---- aggregation --------------------------------------------------------------------------------------------------
 
-def aggregate(law_accuracy):
-    """Worst case over the FEM cases of each error measure of one law."""
-    cases = [c for c in law_accuracy["cases"] if "error" not in c]
+def held_out(cases):
+    """The names of the cases no fit has seen (role holdout); every case when the data name none."""
+    names = [c.name for c in cases if c.role == "holdout"]
+    return names or [c.name for c in cases]
+
+
+def grid(cases):
+    """The calibration grid (roles fit and holdout), without the mesh and increment checks of one material."""
+    names = [c.name for c in cases if c.role in ("fit", "holdout")]
+    return names or [c.name for c in cases]
+
+
+def aggregate(law_accuracy, names=None):
+    """Worst case over the FEM cases (those in `names`, if given) of each error measure of one law."""
+    cases = [c for c in law_accuracy["cases"] if "error" not in c and (names is None or c.get("case") in names)]
     out = {k: worst(c.get(k) for c in cases) for k in
            ("loading_max", "loading_rms", "unloading_max", "unloading_rms", "reloading_max", "reloading_rms",
             "cycle_rms", "residual_max")}
-    rows = [r for case in law_accuracy["restitution"].values() for r in case]
+    rows = [r for name, case in law_accuracy["restitution"].items() for r in case if names is None or name in names]
     out["restitution"] = worst(r["error_impact"] for r in rows)
     out["restitution_quasi_static"] = worst(r["error_quasi_static"] for r in rows)
     return out
@@ -94,9 +107,9 @@ def tolerance_paragraph(laws, agg, rows, have_fem):
 
     sentences = []
     for measure, what, show in (
-            ("cycle_rms", "force error (RMS over loading, unloading and re-loading, worst FEM case)",
+            ("cycle_rms", "force error (RMS over loading, unloading and re-loading, worst held-out case)",
              lambda t: f"{100 * t:g} %"),
-            ("restitution", "restitution error |e − e_FEM| (absolute, worst impact velocity and case)",
+            ("restitution", "restitution error |e − e_FEM| (absolute, worst impact velocity and held-out case)",
              lambda t: f"{t:g}")):
         groups = []  # [(tolerances, answer)], consecutive tolerances with the same answer merged
         for tol in TOLERANCES:
@@ -113,8 +126,8 @@ def tolerance_paragraph(laws, agg, rows, have_fem):
                 f"({min(known)[0]:.3f})." if measure == "restitution" else
                 f" The most accurate law on this measure is {min(known)[1]} ({pct(min(known)[0])}).") if known else ""
         sentences.append(f"For a {what} tolerance of " + "; ".join(parts) + "." + best)
-    return ("**Which law is cheapest for a given tolerance** (batched path; the tolerance must hold on every FEM "
-            "case; generated from the table above): " + " ".join(sentences))
+    return ("**Which law is cheapest for a given tolerance** (batched path; the tolerance must hold on every "
+            "held-out FEM case; generated from the table above): " + " ".join(sentences))
 
 
 def markdown(laws, accuracy, cases, problems, laws_cost, effects_cost, settings, size):
@@ -142,19 +155,24 @@ def markdown(laws, accuracy, cases, problems, laws_cost, effects_cost, settings,
     if problems:
         lines.append("")
 
-    agg = {law: aggregate(accuracy[law]) for law in laws}
+    # The headline errors are on the held-out cases, the same cases for every law: the fitted laws (rathbone,
+    # fem_table) have seen the other cases, the literature laws none, so only the held-out cases compare them fairly.
+    holdout = held_out(cases) if have_fem else []
+    agg = {law: aggregate(accuracy[law], holdout) for law in laws}
+    agg_grid = {law: aggregate(accuracy[law], grid(cases)) for law in laws} if have_fem else {}
     rows = cost_rows(measurements, laws, size) if measurements and size else {}
 
     lines += [f"## Accuracy and cost per law" + (f" ({size:,} contacts)" if size else ""), "",
               "| law | path | ns/contact | contacts/s | × Hertz [90 % interval] | of bandwidth bound | "
-              "loading max / RMS | unloading max / RMS | re-loading max / RMS | residual overlap | restitution |", "|" +
-              "---|" * 11]
+              "loading max / RMS | unloading max / RMS | re-loading max / RMS | residual overlap | restitution | "
+              "loading max, whole grid |", "|" + "---|" * 12]
     for law in laws:
         a = agg[law]
         acc = (f"{pct(a['loading_max'])} / {pct(a['loading_rms'])} | {pct(a['unloading_max'])} / "
                f"{pct(a['unloading_rms'])} | {pct(a['reloading_max'])} / {pct(a['reloading_rms'])} | "
-               f"{pct(a['residual_max'])} | {num(a['restitution'], '{:.3f}')}") if have_fem else \
-            f"{NO_FEM} | | | | "
+               f"{pct(a['residual_max'])} | {num(a['restitution'], '{:.3f}')} | "
+               f"{pct(agg_grid[law]['loading_max'])}") if have_fem else \
+            f"{NO_FEM} | | | | | "
         for path in ("batch", "handle"):
             r = rows.get((law, path))
             if r is None and path == "handle" and rows:
@@ -168,7 +186,9 @@ def markdown(laws, accuracy, cases, problems, laws_cost, effects_cost, settings,
                 c = (f"{r['ns']:.2f} | {1e9 / r['ns']:.3g} | {ratio:.2f} [{low:.2f}, {high:.2f}] | "
                      f"{pct(r['bound'], 0)}")
             lines.append(f"| {law} | {path} | {c} | {acc} |")
-    lines += ["", "Errors: worst FEM case. Loading: |ΔF|/F_FEM on virgin loading, δ/δ_y in [1, 100] (or the "
+    lines += ["", f"Errors: worst of the held-out FEM cases ({', '.join(holdout)}: no fit has used them), except "
+              f"the last column, the worst loading error over the whole calibration grid ({len(grid(cases))} cases, "
+              "which the fitted laws rathbone and fem_table have seen). Loading: |ΔF|/F_FEM on virgin loading, δ/δ_y in [1, 100] (or the "
               "case's range). Unloading and re-loading: |ΔF| / F at the start of the unloading. Residual overlap: "
               "|Δδ_r|/δ_r,FEM after each full unloading. Restitution: |e − e_FEM| of epc_normal_impact (default dt) "
               "at the impact velocity whose kinetic energy is the FEM loading work. Bandwidth bound: time of a "
@@ -463,4 +483,10 @@ def write(out_dir, laws, accuracy, cases, problems, laws_cost, effects_cost, set
         f.write(text)
     cost_figure(os.path.join(out_dir, "accuracy_vs_cost.png"), laws, agg, rows, bool(cases))
     restitution_figure(os.path.join(out_dir, "restitution.png"), laws, accuracy, cases, curves)
-    return md_path, agg, rows
+    readme_text = None
+    if rows and cases:
+        state_bytes = {law: int(m.counters.get("state_bytes", 0)) for (kind, law, n), m in measurements.items()
+                       if kind == "batch" and n == size and m.counters}
+        readme_text = readme_summary.summary(laws, agg, rows, laws_cost[1], held_out(cases),
+                                             tolerance_paragraph(laws, agg, rows, True), size, state_bytes)
+    return md_path, agg, rows, readme_text

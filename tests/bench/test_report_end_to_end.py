@@ -9,10 +9,13 @@ LIBRARY = os.environ["EPCONTACT_LIBRARY"]
 JSON = ["--laws-json", os.environ["EPC_BENCH_LAWS_JSON"], "--effects-json", os.environ["EPC_BENCH_EFFECTS_JSON"]]
 
 
-def run(tmp_path, fem_dir):
+def run(tmp_path, fem_dir, readme=None):
     out = tmp_path / "report"
+    readme = readme or tmp_path / "README.md"  # never the repository's own README
+    if not readme.exists():
+        readme.write_text("x\n")
     assert accuracy_vs_cost.main(["--library", LIBRARY, "--out", str(out), "--fem-dir", str(fem_dir),
-                                  "--reference-size", "500", "--repetitions", "1"] + JSON) == 0
+                                  "--reference-size", "500", "--repetitions", "1", "--readme", str(readme)] + JSON) == 0
     for name in ("accuracy_vs_cost.png", "restitution.png"):
         assert (out / name).stat().st_size > 1000
     return (out / "accuracy_vs_cost.md").read_text()
@@ -35,3 +38,15 @@ def test_report_without_fem_data_says_so(tmp_path):
     text = run(tmp_path, empty)
     assert "**no FEM data**" in text
     assert "cannot be answered: no FEM data" in text
+
+
+def test_readme_table_is_rewritten_between_its_markers_only(tmp_path):
+    import readme_summary
+    readme = tmp_path / "README.md"
+    readme.write_text(f"before\n{readme_summary.BEGIN}\nstale table\n{readme_summary.END}\nafter\n")
+    run(tmp_path, os.environ["EPC_FEM_DATA"], readme)
+    text = readme.read_text()
+    assert text.startswith("before\n") and text.endswith("after\n") and "stale table" not in text
+    for _, law, _ in epc_ctypes.Library(LIBRARY).catalogue():
+        assert f"| `{law}` |" in text
+    assert "Latest run:" in text and "held-out" in text and "Which law is cheapest" in text
