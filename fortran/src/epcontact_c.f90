@@ -55,6 +55,7 @@ module epcontact_c
     integer(c_int32_t), parameter, public :: EPC_LAW_KOGUT_ETSION = 6
     integer(c_int32_t), parameter, public :: EPC_LAW_WALTON_BRAUN = 7
     integer(c_int32_t), parameter, public :: EPC_LAW_LUDING = 8
+    integer(c_int32_t), parameter, public :: EPC_LAW_FEM_TABLE = 9
     integer(c_int32_t), parameter, public :: EPC_LAW_RATHBONE = 3
     integer(c_int32_t), parameter, public :: EPC_BODY_SPHERE = 1
     integer(c_int32_t), parameter, public :: EPC_BODY_RIGID_FLAT = 2

@@ -1,4 +1,4 @@
-# The Rathbone-type law against held-out FEM, and the comparison-set laws (jackson_green, brake, kogut_etsion,
+# The Rathbone-type law and the fem_table reference against held-out FEM, and the comparison-set laws (jackson_green, brake, kogut_etsion,
 # walton_braun, luding) against their sources' closed
 # forms and the invariants every law owes a host, through the public C header only.
 add_executable(epc_law_tests
@@ -11,6 +11,7 @@ add_executable(epc_law_tests
   test_luding.cpp
   test_invariants.cpp
   test_rathbone.cpp
+  test_fem_table.cpp
 )
 target_link_libraries(epc_law_tests PRIVATE epcontact GTest::gtest_main)
 target_compile_options(epc_law_tests PRIVATE -Wall -Wextra)

@@ -56,6 +56,7 @@ std::vector<LawCase> cases() {
         {"walton_braun", EPC_LAW_WALTON_BRAUN, {0.0, 0.5}},
         {"luding", EPC_LAW_LUDING, {0.0, 3.0, 0.0, 0.002}},
         {"rathbone", EPC_LAW_RATHBONE, {}},
+        {"fem_table", EPC_LAW_FEM_TABLE, {}},
         {"thornton", EPC_LAW_THORNTON, {}},
     };
     for (const Variant& v : variants) {

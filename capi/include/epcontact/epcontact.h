@@ -82,6 +82,7 @@ EPC_API const char* epc_last_error(void);
 #define EPC_LAW_KOGUT_ETSION 6  /* Kogut & Etsion (2002) loading fits; unloading Etsion et al. (2005) or Thornton */
 #define EPC_LAW_WALTON_BRAUN 7  /* Walton & Braun (1986) linear hysteretic spring, K_U = K_L/e^2 */
 #define EPC_LAW_LUDING 8        /* Luding (2008) as LIGGGHTS hooke/hysteresis; the one law with opt-in adhesion (F < 0) */
+#define EPC_LAW_FEM_TABLE 9     /* reference: interpolates epcontact's CalculiX FEM curves (table), FEM unloading */
 
 /* Second body of the pair. */
 #define EPC_BODY_SPHERE 1     /* a deformable sphere with material2 */

@@ -20,6 +20,7 @@ enum class LawId : std::int32_t {
     kogut_etsion = 6,
     walton_braun = 7,
     luding = 8,
+    fem_table = 9,
 };
 
 constexpr int max_law_parameters = 8;

@@ -11,6 +11,7 @@
 #include "epcontact/core/composite.hpp"
 #include "epcontact/core/effects.hpp"
 #include "epcontact/core/error.hpp"
+#include "epcontact/core/fem_table.hpp"
 #include "epcontact/core/brake.hpp"
 #include "epcontact/core/hertz.hpp"
 #include "epcontact/core/jackson_green.hpp"
@@ -29,7 +30,8 @@ struct LawList {
     static constexpr int size = sizeof...(Laws);
 };
 
-using AllLaws = LawList<Hertz, Thornton, Rathbone, JacksonGreen, Brake, KogutEtsion, WaltonBraun, Luding>;
+using AllLaws = LawList<Hertz, Thornton, Rathbone, JacksonGreen, Brake, KogutEtsion, WaltonBraun, Luding,
+                         FemTable>;
 
 template <class Law>
 constexpr LawId law_id();
@@ -41,6 +43,7 @@ template <> constexpr LawId law_id<KogutEtsion>() { return LawId::kogut_etsion; 
 template <> constexpr LawId law_id<WaltonBraun>() { return LawId::walton_braun; }
 template <> constexpr LawId law_id<Luding>() { return LawId::luding; }
 template <> constexpr LawId law_id<Rathbone>() { return LawId::rathbone; }
+template <> constexpr LawId law_id<FemTable>() { return LawId::fem_table; }
 
 // Calls f(Law{}) for the law with this id; throws unknown_law if there is none.
 template <class F, class... Laws>

@@ -1,0 +1,461 @@
+#!/usr/bin/env python3
+"""Build the table of the `fem_table` law (law id 9) from epcontact's own CalculiX FEM curves.
+
+    /usr/bin/python3 core/calibration/make_fem_table.py [--data core/calibration/fem_data] [--out core/calibration/fem_table_data.hpp]
+
+Deterministic (no random numbers, no time stamp in the output): the same CSVs give the same header byte for byte.
+Only the cases with `role: fit` are used; the held-out cases (r200_nu30, r300_nu25) are never read into the table,
+so that tests/laws/test_fem_table.cpp measures the law's interpolation error on them honestly. The script prints
+the table-versus-FEM errors of every case (fit and held out) and the self-checks of the tabulated kernel.
+
+What is tabulated (normalised: x = delta/delta_y, f = F/F_y, lambda = ln(E'/sigma_y), E' = E/(1-nu^2)):
+
+  Material grid: E/sigma_y in {50, 100, 500, 1000, 2000} (rows) x nu in {0.2, 0.3, 0.4} (columns). Ten cells are FEM
+  cases; five are not in the FEM grid and are FILLED (marked in the header): the cell (i, j) gets the nu = 0.3 curve of
+  its row plus the nu-effect (cell (i', j) - cell (i', 0.3), in psi = ln(f/x^1.5), rho and g) of the nearest row(s) i'
+  in lambda that have both (the mean of two rows at equal distance).
+
+  Loading (per cell): psi(l) = ln(f / x^1.5) versus l = ln x on 1 <= x <= 100. Within a case's data the FEM trend is
+  the sawtooth-free least-squares polynomial of fem_data_io.smooth_virgin (degree 6 of psi in ln x, x >= 1), here
+  with psi(0) = psi'(0) = 0 imposed (basis l^2 .. l^7: six coefficients, like smooth_virgin's seven less one), so the
+  curve joins Hertz at x = 1 with equal value AND slope. A case whose data stop short of x = 100 (E/sigma_y = 50: 10.4,
+  100: 40) is continued with the shape of its neighbour in lambda at the same nu (next larger E/sigma_y):
+  psi(l) = psi(l_end) + psi_nb(l) - psi_nb(l_end). Knots: NX = 33, uniform in ln x from 1 to 100 (ratio 1.155);
+  stored as f and df/dx (the exact derivative of the trend, then the Fritsch-Carlson limiter), so the C++ kernel is a
+  cubic Hermite in x on each interval: monotone (Fritsch & Carlson 1980), C1.
+
+  Unloading (per cell): at the turning-point knots XM = {1, 5, 20, 50, 100}: the residual-overlap ratio
+  rho = delta_res/delta_max (fem_data_io.unload_segments/residual_from_tail) and the normalised unloading shape
+  g = F/F_max versus s = sqrt(r), r = (delta - delta_res)/(delta_max - delta_res), on NS = 13 knots uniform in s
+  (values and dg/ds; PCHIP of the FEM points of that unloading, then Fritsch-Butland slopes with g'(0) = 0 and
+  the first interval a pure cubic g_1 (s/s_1)^3, i.e. an r^{3/2} opening). XM = 1 is
+  the elastic limit: rho = 0, g = s^3 (Hertz, exact for a cubic Hermite). A knot between two FEM maxima of a case is
+  interpolated linearly in ln x_max between them; beyond a case's last maximum (E/sigma_y = 50, 100) rho and g take
+  the neighbour's change since that maximum. Beyond XM = 100 (in the law): the last shape, and
+  1 - rho = (1 - rho_100) (x_max/100)^-beta, beta from the slope of rho in ln x_max over [50, 100] (C1, < 1).
+
+The law (core/include/epcontact/core/fem_table.hpp) blends the cells of its material with non-negative weights (linear
+in lambda along each nu column, then linear in nu), which keeps every monotonicity property of the cells.
+"""
+import argparse
+import math
+import os
+import sys
+
+import numpy as np
+from scipy.interpolate import PchipInterpolator
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import fem_data_io as io  # noqa: E402
+
+ROWS = [50.0, 100.0, 500.0, 1000.0, 2000.0]  # E/sigma_y
+COLS = [0.2, 0.3, 0.4]                       # nu
+NX = 33
+X_KNOTS = np.exp(np.linspace(0.0, math.log(100.0), NX))
+X_KNOTS[0], X_KNOTS[-1] = 1.0, 100.0
+XM_KNOTS = np.array([1.0, 5.0, 10.0, 20.0, 50.0, 100.0])
+NS = 13
+S_KNOTS = np.linspace(0.0, 1.0, NS)
+DEG = 7
+
+
+# ------------------------------------------------------------------------------------------------ loading trend
+def fit_psi(x, f):
+    """psi(l) = sum_{k=2..DEG} c_k l^k, least squares over the virgin points with x >= 1 (psi(0) = psi'(0) = 0)."""
+    s = x >= 1.0
+    lx = np.log(x[s]); ly = np.log(f[s]) - 1.5 * lx
+    A = np.vstack([lx ** k for k in range(2, DEG + 1)]).T
+    co = np.linalg.lstsq(A, ly, rcond=None)[0]
+    return co
+
+
+def psi_poly(co, l):
+    l = np.asarray(l, float)
+    return sum(c * l ** k for k, c in zip(range(2, DEG + 1), co))
+
+
+def dpsi_poly(co, l):
+    l = np.asarray(l, float)
+    return sum(k * c * l ** (k - 1) for k, c in zip(range(2, DEG + 1), co))
+
+
+def hermite_knots(xk, y, dy):
+    """Limit exact slopes dy (df/dx) of increasing knots to the Fritsch-Carlson region, interval by interval.
+    Works on the scaled slopes h*dy so that the region test is alpha = h dy_k / (y_{k+1} - y_k)."""
+    dy = np.array(dy, float)
+    for k in range(len(xk) - 1):
+        h = xk[k + 1] - xk[k]
+        d = y[k + 1] - y[k]
+        if d <= 0:
+            raise SystemExit('non-increasing knots')
+        a, b = max(dy[k] * h / d, 0.0), max(dy[k + 1] * h / d, 0.0)
+        r = a * a + b * b
+        if r > 9.0:
+            t = 3.0 / math.sqrt(r)
+            dy[k], dy[k + 1] = t * a * d / h, t * b * d / h
+        else:
+            dy[k], dy[k + 1] = a * d / h, b * d / h
+    return dy
+
+
+def hermite_eval(xk, y, m, x):
+    """Cubic Hermite on knots xk (values y, slopes m) at x within [xk[0], xk[-1]]: value and derivative."""
+    x = np.atleast_1d(np.asarray(x, float))
+    i = np.clip(np.searchsorted(xk, x, side='right') - 1, 0, len(xk) - 2)
+    h = xk[i + 1] - xk[i]
+    t = (x - xk[i]) / h
+    h00 = (1 + 2 * t) * (1 - t) ** 2; h10 = t * (1 - t) ** 2; h01 = t * t * (3 - 2 * t); h11 = t * t * (t - 1)
+    v = h00 * y[i] + h10 * h * m[i] + h01 * y[i + 1] + h11 * h * m[i + 1]
+    d00 = 6 * t * (t - 1); d10 = (1 - t) * (1 - 3 * t); d01 = -d00; d11 = t * (3 * t - 2)
+    dv = (d00 * y[i] + d01 * y[i + 1]) / h + d10 * m[i] + d11 * m[i + 1]
+    return v, dv
+
+
+def butland_slopes(xk, y, left=None):
+    """PCHIP (Fritsch-Butland weighted harmonic mean, as scipy) slopes; optional fixed left-end slope."""
+    p = PchipInterpolator(xk, y)
+    m = p.derivative()(xk)
+    if left is not None:
+        m[0] = left
+    return hermite_knots(xk, y, m)
+
+
+# ------------------------------------------------------------------------------------------------ per case
+def case_data(c):
+    h = c['hdr']
+    dy, Fy = h['delta_y_m'], h['F_y_N']
+    x, f = io.virgin(c)
+    co = fit_psi(x, f)
+    l_end = math.log(x.max())
+    unl = []
+    for seg in io.unload_segments(c):
+        if not seg['full'] or seg['dres'] is None:
+            continue
+        dm, Fm, dres = seg['dmax'], seg['Fmax'], seg['dres']
+        r = (seg['ud'] - dres) / (dm - dres)
+        g = seg['uF'] / Fm
+        keep = (r > 0) & (g > 0)
+        s = np.r_[0.0, np.sqrt(r[keep])[::-1], 1.0]
+        gg = np.r_[0.0, g[keep][::-1], 1.0]
+        o = np.argsort(s)
+        s, gg = s[o], gg[o]
+        uniq = np.r_[True, np.diff(s) > 1e-9]
+        s, gg = s[uniq], np.maximum.accumulate(gg[uniq])
+        p = PchipInterpolator(s, gg)
+        unl.append(dict(xm=dm / dy, rho=dres / dm, g=p(S_KNOTS)))
+    return dict(tag=c['tag'], E_over_sy=float(h['E_over_sigma_y']), nu=float(h['nu']), co=co, l_end=l_end,
+                unl=unl, case=c)
+
+
+def unload_at_knots(cd):
+    """rho and g at XM_KNOTS within the case's maxima (None beyond its last maximum)."""
+    pts = [(1.0, 0.0, S_KNOTS ** 3)] + [(u['xm'], u['rho'], u['g']) for u in cd['unl']]
+    pts.sort(key=lambda p: p[0])
+    out = []
+    for xm in XM_KNOTS:
+        if xm > pts[-1][0] * 1.06:  # beyond the last FEM maximum (6 %: 100 vs 95-104 counts as reached)
+            out.append(None)
+            continue
+        if xm >= pts[-1][0]:
+            out.append((pts[-1][1], pts[-1][2].copy()))
+            continue
+        k = max(i for i, p in enumerate(pts) if p[0] <= xm)
+        a, b = pts[k], pts[k + 1]
+        w = math.log(xm / a[0]) / math.log(b[0] / a[0])
+        out.append(((1 - w) * a[1] + w * b[1], (1 - w) * a[2] + w * b[2]))
+    return out
+
+
+def build(cases):
+    grid = {}
+    for cd in cases:
+        i = ROWS.index(cd['E_over_sy']); j = COLS.index(cd['nu'])
+        grid[(i, j)] = cd
+    L = np.log(X_KNOTS)
+    LD = np.linspace(0.0, math.log(100.0), 2001)  # dense, for checks and continuation
+    psi = {}; unl = {}; filled = {}
+    # 1. FEM cells on the dense grid, continued beyond their data by the next larger E/sigma_y (same nu).
+    for (i, j) in sorted(grid, key=lambda ij: -ij[0]):
+        cd = grid[(i, j)]
+        p = psi_poly(cd['co'], LD)
+        le = cd['l_end']
+        if le < math.log(100.0) - 1e-3 and le < math.log(95.0):
+            nb = next(ii for ii in range(i + 1, len(ROWS)) if (ii, j) in psi)
+            pe = psi_poly(cd['co'], le)
+            pn = psi[(nb, j)]
+            pnb_end = np.interp(le, LD, pn)
+            # Offset from the neighbour D = psi - psi_nb, continued linearly in ln x with its secant slope over
+            # the last factor 2 of the data, clamped to [-0.1, 0] (the FEM: a lower E/sigma_y gives a lower force,
+            # the gap growing with x, a finite-size effect; r100 vs r500: D = -0.008 at x = 20, -0.030 at 40).
+            dl = math.log(2.0)
+            slope = ((pe - pnb_end) - (psi_poly(cd['co'], le - dl) - np.interp(le - dl, LD, pn))) / dl
+            slope = min(max(slope, -0.1), 0.0)
+            p = np.where(LD <= le, p, pn + (pe - pnb_end) + slope * (LD - le))
+            filled.setdefault((i, j), []).append(
+                'loading beyond x = %.1f: E/sigma_y = %g + offset continued with slope %.4f in ln x' % (
+                    math.exp(le), ROWS[nb], slope))
+        psi[(i, j)] = p
+        u = unload_at_knots(cd)
+        for k in range(len(XM_KNOTS)):
+            if u[k] is None:
+                nb = next(ii for ii in range(i + 1, len(ROWS)) if (ii, j) in unl)
+                kl = max(kk for kk in range(k) if u[kk] is not None)
+                xl = cd['unl'][-1]['xm']
+                # neighbour's rho and g at the case's last maximum xl and at the knot
+                nb_u = unl[(nb, j)]
+                def nb_at(x):
+                    lk = np.log(XM_KNOTS)
+                    kk = min(max(np.searchsorted(XM_KNOTS, x) - 1, 0), len(XM_KNOTS) - 2)
+                    w = (math.log(x) - lk[kk]) / (lk[kk + 1] - lk[kk])
+                    return ((1 - w) * nb_u[kk][0] + w * nb_u[kk + 1][0], (1 - w) * nb_u[kk][1] + w * nb_u[kk + 1][1])
+                r_nb_l, g_nb_l = nb_at(xl)
+                r_nb_k, g_nb_k = nb_u[k]
+                last = (cd['unl'][-1]['rho'], cd['unl'][-1]['g'])
+                u[k] = (last[0] + r_nb_k - r_nb_l, np.clip(last[1] + g_nb_k - g_nb_l, 0.0, 1.0))
+                filled.setdefault((i, j), []).append('unloading at x_max = %g continued with E/sigma_y = %g' % (
+                    XM_KNOTS[k], ROWS[nb]))
+                del kl
+        unl[(i, j)] = u
+    # 2. Cells without FEM: nu = 0.3 curve of the row plus the nu-effect of the nearest row(s) having it.
+    j0 = COLS.index(0.3)
+    for i in range(len(ROWS)):
+        for j in range(len(COLS)):
+            if (i, j) in grid:
+                continue
+            have = [ii for ii in range(len(ROWS)) if (ii, j) in grid and (ii, j0) in grid]
+            dist = [abs(math.log(ROWS[ii] / ROWS[i])) for ii in have]
+            dmin = min(dist)
+            src = [ii for ii, d in zip(have, dist) if d <= dmin + 1e-12]
+            dp = np.mean([psi[(ii, j)] - psi[(ii, j0)] for ii in src], axis=0)
+            psi[(i, j)] = psi[(i, j0)] + dp
+            u = []
+            for k in range(len(XM_KNOTS)):
+                dr = np.mean([unl[(ii, j)][k][0] - unl[(ii, j0)][k][0] for ii in src])
+                dg = np.mean([unl[(ii, j)][k][1] - unl[(ii, j0)][k][1] for ii in src], axis=0)
+                u.append((unl[(i, j0)][k][0] + dr, np.clip(unl[(i, j0)][k][1] + dg, 0.0, 1.0)))
+            unl[(i, j)] = u
+            filled[(i, j)] = ['FILLED (no FEM case): nu = 0.3 cell of this row + nu-effect of E/sigma_y = %s' % (
+                ', '.join('%g' % ROWS[ii] for ii in src))]
+    # 3. Knots.
+    cells = {}
+    for (i, j), p in psi.items():
+        dp = np.gradient(p, LD)
+        pk = np.interp(L, LD, p); pk[0] = 0.0
+        dpk = np.interp(L, LD, dp); dpk[0] = 0.0
+        f = X_KNOTS ** 1.5 * np.exp(pk)
+        df = f / X_KNOTS * (1.5 + dpk)       # d/dx of x^1.5 e^psi(ln x)
+        df[0] = 1.5                          # Hertz slope at x = 1 (psi'(0) = 0)
+        df = hermite_knots(X_KNOTS, f, df)
+        rho = np.array([u[0] for u in unl[(i, j)]])
+        rho[0] = 0.0
+        g = np.array([u[1] for u in unl[(i, j)]])
+        g[:, 0] = 0.0; g[:, -1] = 1.0
+        for k in range(len(XM_KNOTS)):
+            g[k] = np.maximum.accumulate(g[k])
+        g[0] = S_KNOTS ** 3
+        dg = np.array([butland_slopes(S_KNOTS, g[k], left=0.0) for k in range(len(XM_KNOTS))])
+        # First interval a pure cubic, g = g_1 (s/s_1)^3 ~ r^{3/2}: the branch opens like Hertz (the FEM's local
+        # exponent there is 1.3-1.5), with no r-linear term, so that the force one rounding step above delta_res is
+        # negligible (a g ~ r start gives ~1e-16 F_max/(1-rho) there) and the stiffness goes to 0 at separation.
+        dg[:, 1] = 3.0 * g[:, 1] / (S_KNOTS[1] - S_KNOTS[0])
+        dg = np.array([hermite_knots(S_KNOTS, g[k], dg[k]) for k in range(len(XM_KNOTS))])
+        dg[0] = 3 * S_KNOTS ** 2             # exact: s^3 is a cubic
+        cells[(i, j)] = dict(f=f, df=df, rho=rho, g=g, dg=dg, psi_dense=p, note='; '.join(filled.get((i, j), [])),
+                             tag=grid[(i, j)]['tag'] if (i, j) in grid else None)
+    return cells, LD
+
+
+# ------------------------------------------------------------------------------------------------ the kernel in Python
+class Law:
+    """Python mirror of FemTable (fem_table.hpp) for the checks: same blending, same formulas."""
+
+    def __init__(self, cells, E_over_sy, nu):
+        lam = math.log(E_over_sy / (1 - nu * nu))
+        self.w = weights(lam, nu)
+        self.f = sum(w * cells[c]['f'] for c, w in self.w)
+        self.df = sum(w * cells[c]['df'] for c, w in self.w)
+        self.rho = sum(w * cells[c]['rho'] for c, w in self.w)
+        self.g = sum(w * cells[c]['g'] for c, w in self.w)
+        self.dg = sum(w * cells[c]['dg'] for c, w in self.w)
+
+    def virgin(self, x):
+        x = np.asarray(x, float)
+        out = np.where(x <= 1, x ** 1.5, 0.0)
+        mid = (x > 1) & (x <= 100)
+        if mid.any():
+            out[mid] = hermite_eval(X_KNOTS, self.f, self.df, x[mid])[0]
+        hi = x > 100
+        out[hi] = self.f[-1] + self.df[-1] * (x[hi] - 100)
+        return out
+
+    def turning(self, xm):
+        if xm <= 1:
+            return 0.0, None
+        lk = np.log(XM_KNOTS)
+        if xm >= XM_KNOTS[-1]:
+            # beyond the last knot: 1 - rho decays as a power of x_m, C1 in ln x_m with the last interval's
+            # slope (never reaches 1: an unloading branch always recovers something)
+            rN, rP = self.rho[-1], self.rho[-2]
+            beta = max((rN - rP) / math.log(XM_KNOTS[-1] / XM_KNOTS[-2]) / (1 - rN), 0.0)
+            return 1 - (1 - rN) * (xm / XM_KNOTS[-1]) ** (-beta), (len(XM_KNOTS) - 2, 1.0)
+        k = int(np.searchsorted(XM_KNOTS, xm, side='right') - 1)
+        w = (math.log(xm) - lk[k]) / (lk[k + 1] - lk[k])
+        return (1 - w) * self.rho[k] + w * self.rho[k + 1], (k, w)
+
+    def unload(self, xm, x):
+        """F/F_max on the unloading branch from x_m at x (arrays)."""
+        rho, (k, w) = self.turning(xm)
+        r = np.clip((x - rho * xm) / (xm - rho * xm), 0, 1)
+        s = np.sqrt(r)
+        ga = hermite_eval(S_KNOTS, self.g[k], self.dg[k], s)[0]
+        gb = hermite_eval(S_KNOTS, self.g[k + 1], self.dg[k + 1], s)[0]
+        return np.where(r > 0, (1 - w) * ga + w * gb, 0.0)
+
+
+def col_lambda(j):
+    return np.log(np.array(ROWS) / (1 - COLS[j] ** 2))
+
+
+def weights(lam, nu):
+    """[(cell, weight)]: linear in nu between the bracketing columns (clamped to 0.2-0.4), along each column linear
+    in lambda between the bracketing rows (clamped to the column's range)."""
+    nu = min(max(nu, COLS[0]), COLS[-1])
+    j = min(int(np.searchsorted(COLS, nu, side='right') - 1), len(COLS) - 2)
+    wn = (nu - COLS[j]) / (COLS[j + 1] - COLS[j])
+    out = []
+    for jj, wj in ((j, 1 - wn), (j + 1, wn)):
+        lk = col_lambda(jj)
+        l = min(max(lam, lk[0]), lk[-1])
+        i = min(int(np.searchsorted(lk, l, side='right') - 1), len(ROWS) - 2)
+        wl = (l - lk[i]) / (lk[i + 1] - lk[i])
+        out += [((i, jj), wj * (1 - wl)), ((i + 1, jj), wj * wl)]
+    return out
+
+
+# ------------------------------------------------------------------------------------------------ report and checks
+def errors(law, cd):
+    c = cd['case'] if 'case' in cd else cd
+    h = c['hdr']
+    x, f = io.virgin(c)
+    s = (x >= 1) & (x <= 101)
+    raw = np.abs(law.virgin(x[s]) / f[s] - 1)
+    sm = io.smooth_virgin(x, f)
+    smooth = np.abs(law.virgin(x[s]) / sm[s] - 1)
+    res, shape = [], []
+    for seg in io.unload_segments(c):
+        xm = seg['dmax'] / h['delta_y_m']
+        if seg['full'] and seg['dres'] is not None:
+            rho, _ = law.turning(xm)
+            res.append(abs(rho * seg['dmax'] / seg['dres'] - 1))
+        if xm > 1:
+            g = law.unload(xm, seg['ud'] / h['delta_y_m'])
+            shape.append(np.max(np.abs(g - seg['uF'] / seg['Fmax'])))
+    return raw.max(), np.sqrt(np.mean(raw ** 2)), smooth.max(), max(res), max(shape)
+
+
+def self_checks(cells):
+    """Monotone loading, unloading below the virgin curve and monotone, over a dense set of materials."""
+    worst_mono, worst_below, worst_unl_mono = math.inf, -1.0, 0.0
+    xs = np.exp(np.linspace(0, math.log(400), 4000))
+    for eos in np.exp(np.linspace(math.log(30), math.log(4000), 23)):
+        for nu in np.linspace(0.15, 0.45, 7):
+            law = Law(cells, eos, nu)
+            v = law.virgin(xs)
+            worst_mono = min(worst_mono, np.min(np.diff(v)))
+            for xm in np.r_[1.0001, 1.01, 1.05, 1.2, np.exp(np.linspace(0.3, math.log(300), 25))]:
+                xu = np.linspace(0, xm, 400)[1:-1]
+                fm = law.virgin(np.array([xm]))[0]
+                fu = fm * law.unload(xm, xu)
+                worst_below = max(worst_below, np.max((fu - law.virgin(xu)) / fm))
+                worst_unl_mono = min(worst_unl_mono, np.min(np.diff(fu)) / fm)
+    return worst_mono, worst_below, worst_unl_mono
+
+
+# ------------------------------------------------------------------------------------------------ header
+def fmt(a):
+    return ', '.join('%.17g' % v for v in a)
+
+
+def write_header(cells, cases, path):
+    L = []
+    L.append('// GENERATED by core/calibration/make_fem_table.py -- do not edit by hand.')
+    L.append('// Table of the fem_table law (core/include/epcontact/core/fem_table.hpp): epcontact\'s OWN CalculiX FEM of an')
+    L.append('// elastic-perfectly plastic sphere on a rigid flat (core/calibration/fem_data, generator fem_grid.py, ccx 2.20),')
+    L.append('// normalised: x = delta/delta_y, f = F/F_y, lambda = ln(E\'/sigma_y), E\' = E/(1-nu^2).')
+    L.append('// Inputs (role fit only; the held-out r200_nu30 and r300_nu25 are NOT in this table): ' +
+             ', '.join(cd['tag'] for cd in cases) + '.')
+    L.append('// Method, fills and extrapolations: the docstring of make_fem_table.py; law: fem_table.hpp.')
+    L.append('#pragma once')
+    L.append('')
+    L.append('namespace epcontact::calibration {')
+    L.append('')
+    L.append('inline constexpr int FEM_TABLE_ROWS = %d;   // E/sigma_y values' % len(ROWS))
+    L.append('inline constexpr int FEM_TABLE_COLS = %d;   // nu values' % len(COLS))
+    L.append('inline constexpr int FEM_TABLE_NX = %d;     // loading knots, uniform in ln x on [1, 100]' % NX)
+    L.append('inline constexpr int FEM_TABLE_NXM = %d;     // turning-point knots' % len(XM_KNOTS))
+    L.append('inline constexpr int FEM_TABLE_NS = %d;     // unloading-shape knots, uniform in s = sqrt(r) on [0, 1]' % NS)
+    L.append('inline constexpr double FEM_TABLE_E_OVER_SIGMA_Y[FEM_TABLE_ROWS] = {%s};' % fmt(ROWS))
+    L.append('inline constexpr double FEM_TABLE_NU[FEM_TABLE_COLS] = {%s};' % fmt(COLS))
+    L.append('// x knots: X[k] = exp(k * ln(100)/(NX-1)); X[0] = 1, X[NX-1] = 100 exactly')
+    L.append('inline constexpr double FEM_TABLE_X[FEM_TABLE_NX] = {%s};' % fmt(X_KNOTS))
+    L.append('inline constexpr double FEM_TABLE_XM[FEM_TABLE_NXM] = {%s};' % fmt(XM_KNOTS))
+    L.append('')
+    L.append('struct FemTableCell {')
+    L.append('    double f[FEM_TABLE_NX];                  // F/F_y at FEM_TABLE_X (f[0] = 1: Hertz at yield)')
+    L.append('    double df[FEM_TABLE_NX];                 // d(F/F_y)/dx there (df[0] = 1.5: Hertz slope)')
+    L.append('    double rho[FEM_TABLE_NXM];               // delta_res/delta_max at FEM_TABLE_XM (rho[0] = 0)')
+    L.append('    double g[FEM_TABLE_NXM][FEM_TABLE_NS];   // F/F_max on unloading vs s = sqrt(r) (g[0] = s^3: Hertz)')
+    L.append('    double dg[FEM_TABLE_NXM][FEM_TABLE_NS];  // dg/ds')
+    L.append('};')
+    L.append('')
+    L.append('// [row][col]: row = E/sigma_y index, col = nu index')
+    L.append('inline constexpr FemTableCell FEM_TABLE[FEM_TABLE_ROWS][FEM_TABLE_COLS] = {')
+    for i in range(len(ROWS)):
+        L.append('  {')
+        for j in range(len(COLS)):
+            c = cells[(i, j)]
+            src = ('FEM case ' + c['tag']) if c['tag'] else 'no FEM case'
+            L.append('    // E/sigma_y = %g, nu = %g: %s%s' % (ROWS[i], COLS[j], src, ('; ' + c['note']) if c['note'] else ''))
+            L.append('    {{%s},' % fmt(c['f']))
+            L.append('     {%s},' % fmt(c['df']))
+            L.append('     {%s},' % fmt(c['rho']))
+            L.append('     {%s},' % ', '.join('{%s}' % fmt(r) for r in c['g']))
+            L.append('     {%s}},' % ', '.join('{%s}' % fmt(r) for r in c['dg']))
+        L.append('  },')
+    L.append('};')
+    L.append('')
+    L.append('}  // namespace epcontact::calibration')
+    with open(path, 'w') as fh:
+        fh.write('\n'.join(L) + '\n')
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('--data', default=os.path.join(HERE, 'fem_data'))
+    ap.add_argument('--out', default=os.path.join(HERE, 'fem_table_data.hpp'))
+    a = ap.parse_args()
+    allc = io.load_all(a.data)
+    fit = [c for t, c in sorted(allc.items()) if c['hdr'].get('role') == 'fit']
+    held = [c for t, c in sorted(allc.items()) if c['hdr'].get('role') == 'holdout']
+    cases = [case_data(c) for c in fit]
+    cells, _ = build(cases)
+    print('case        role     E/sy   nu    load max raw  rms raw  vs smooth  residual  unl. shape (of F_max)')
+    for c in fit + held:
+        h = c['hdr']
+        law = Law(cells, h['E_over_sigma_y'], h['nu'])
+        e = errors(law, dict(case=c))
+        print('%-11s %-8s %5g  %.2f  %6.2f%%      %5.2f%%   %5.2f%%     %5.2f%%    %5.2f%%' % (
+            c['tag'], h['role'], h['E_over_sigma_y'], h['nu'], 100 * e[0], 100 * e[1], 100 * e[2], 100 * e[3],
+            100 * e[4]))
+    mono, below, unl_mono = self_checks(cells)
+    print('self-checks over E/sy 30-4000, nu 0.15-0.45: min virgin increment %.3g (must be > 0), max (F_unl - F_virgin)/F_max '
+          'below delta_max %.3g (must be <= 0), min unloading increment %.3g (must be >= 0)' % (mono, below, unl_mono))
+    if not (mono > 0 and below <= 1e-12 and unl_mono >= 0):
+        raise SystemExit('self-checks failed: no table written')
+    write_header(cells, cases, a.out)
+    print('wrote', a.out)
+
+
+if __name__ == '__main__':
+    main()
