@@ -1,6 +1,8 @@
 # DEM validation (issue #3): repeated impacts of two identical spheres on one contact and the sphere-wall
 # restitution curve, against held-out FEM energies, the DEM's own energy balance and Thornton's closed form.
-add_executable(epc_dem_tests dem_support.cpp test_dem_impacts.cpp)
+# fem_csv: the FEM CSV reader the law tests use too.
+add_executable(epc_dem_tests dem_support.cpp test_dem_impacts.cpp ${PROJECT_SOURCE_DIR}/tests/laws/fem_csv.cpp)
+target_include_directories(epc_dem_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/laws)
 target_link_libraries(epc_dem_tests PRIVATE epcontact GTest::gtest_main)
 target_compile_options(epc_dem_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(epc_dem_tests PRIVATE EPC_FEM_DATA_DIR="${PROJECT_SOURCE_DIR}/core/calibration/fem_data")

@@ -17,28 +17,9 @@ namespace dem {
 FemCase read_fem_case(const std::string& file) {
     FemCase c;
     c.file = file;
-    std::ifstream in(std::string(EPC_FEM_DATA_DIR) + "/" + file);
-    EXPECT_TRUE(in.good()) << file;
-    std::string line;
-    bool columns = false;
-    while (std::getline(in, line)) {
-        if (line.rfind("# ", 0) == 0) {
-            const size_t colon = line.find(':');
-            if (colon != std::string::npos) c.header[line.substr(2, colon - 2)] = line.substr(colon + 2);
-            continue;
-        }
-        if (!columns) {  // overlap_m,force_N,phase,cycle,remote_disp_m
-            columns = true;
-            continue;
-        }
-        std::stringstream row(line);
-        std::string overlap, force, phase, cycle;
-        std::getline(row, overlap, ',');
-        std::getline(row, force, ',');
-        std::getline(row, phase, ',');
-        std::getline(row, cycle, ',');
-        c.points.push_back({std::stod(overlap), std::stod(force), phase, std::stoi(cycle)});
-    }
+    const epc_test::FemCase raw = epc_test::read_fem_case(file);
+    c.header = raw.header;
+    c.points = raw.points;
     auto number = [&](const char* key) { return std::stod(c.header.at(key)); };
     c.E = number("E_Pa");
     c.nu = number("nu");

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "epcontact/epcontact.h"
+#include "fem_csv.hpp"
 
 namespace dem {
 
@@ -20,11 +21,7 @@ struct Point {
     double overlap, force;
 };
 
-struct FemPoint {
-    double overlap, force;
-    std::string phase;
-    int cycle;
-};
+using FemPoint = epc_test::FemPoint;
 
 // One FULL unloading of the FEM path (the force reaches zero), from a maximum on the virgin curve.
 struct FemUnloading {

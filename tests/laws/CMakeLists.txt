@@ -3,6 +3,7 @@
 # forms and the invariants every law owes a host, through the public C header only.
 add_executable(epc_law_tests
   law_reference.cpp
+  fem_csv.cpp
   test_catalogue.cpp
   test_jackson_green.cpp
   test_kogut_etsion.cpp

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "fem_csv.hpp"
 #include "law_reference.hpp"
 
 #ifndef EPC_FEM_DATA_DIR
@@ -22,44 +23,10 @@
 
 namespace {
 
-struct FemPoint {
-    double overlap, force;
-    std::string phase;
-    int cycle;
-};
+using epc_test::FemCase;
+using epc_test::FemPoint;
 
-struct FemCase {
-    std::map<std::string, std::string> header;
-    std::vector<FemPoint> points;
-    double number(const std::string& key) const { return std::stod(header.at(key)); }
-};
-
-FemCase read_case(const std::string& name) {
-    std::ifstream in(std::string(EPC_FEM_DATA_DIR) + "/" + name);
-    EXPECT_TRUE(in.good()) << name;
-    FemCase c;
-    std::string line;
-    bool columns = false;
-    while (std::getline(in, line)) {
-        if (line.rfind("# ", 0) == 0) {
-            const size_t colon = line.find(':');
-            if (colon != std::string::npos) c.header[line.substr(2, colon - 2)] = line.substr(colon + 2);
-            continue;
-        }
-        if (!columns) {  // overlap_m,force_N,phase,cycle,...
-            columns = true;
-            continue;
-        }
-        std::stringstream row(line);
-        std::string overlap, force, phase, cycle;
-        std::getline(row, overlap, ',');
-        std::getline(row, force, ',');
-        std::getline(row, phase, ',');
-        std::getline(row, cycle, ',');
-        c.points.push_back({std::stod(overlap), std::stod(force), phase, std::stoi(cycle)});
-    }
-    return c;
-}
+FemCase read_case(const std::string& name) { return epc_test::read_fem_case(name); }
 
 // Where the FEM unloading force reaches zero: the last two loaded points extrapolated to F = 0.
 double fem_residual_overlap(const std::vector<FemPoint>& unloading) {
