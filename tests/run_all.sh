@@ -12,7 +12,8 @@ ctest --test-dir "$build" -j"$jobs" --output-on-failure --timeout 1200
 # The whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer and the C ABI tests under valgrind
 # memcheck (tests/sanitize.sh says what each step runs); both gate the run.
 EPC_BUILD_DIR="$build" bash tests/sanitize.sh asan valgrind
-# A bounded libFuzzer run over the C ABI. It still finds new inputs (see tests/fuzz/regressions/README.md), so for
-# now it reports without gating: every input it ever found is replayed by the gating ctests fuzz.corpus and
-# fuzz.regressions above. Make it gate (drop the `|| ...`) once a few runs in a row come back clean.
-EPC_BUILD_DIR="$build" bash tests/sanitize.sh fuzz || echo "fuzz: the bounded run found an input (not gating yet): see above"
+# A bounded libFuzzer run over the C ABI (60 s, fixed seed: reproducible), gating like the rest: since the magnitude
+# bounds and the impact step cap of issue 10 it draws the full double range and came back clean run after run
+# (tests/fuzz/README.md). A failure is a new bug: its input lands in build-fuzz/artifacts/ (copy it to
+# tests/fuzz/regressions/, which the ctest fuzz.regressions above replays from then on).
+EPC_BUILD_DIR="$build" bash tests/sanitize.sh fuzz

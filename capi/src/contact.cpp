@@ -5,6 +5,7 @@
 #include "boundary.hpp"
 #include "epcontact/core/batch.hpp"
 #include "epcontact/core/impact.hpp"
+#include "epcontact/core/input_bounds.hpp"
 #include "epcontact/epcontact.h"
 #include "handles.hpp"
 
@@ -44,7 +45,10 @@ int32_t epc_contact_create(const epc_law* law, double effective_radius, double e
         require_pointer(contact, "contact");
         require_pointer(law, "law");
         require_positive("effective_radius", effective_radius);
+        bounds::require_in_range("effective_radius", effective_radius, bounds::min_radius, bounds::max_radius, "m");
         require_non_negative("effective_mass", effective_mass);
+        if (!(effective_mass <= bounds::max_mass))
+            bounds::fail_range("effective_mass", effective_mass, 0.0, bounds::max_mass, "kg");
         auto c = new epc_contact{};
         c->law = law;
         c->effective_radius = effective_radius;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "boundary.hpp"
+#include "epcontact/core/input_bounds.hpp"
 #include "epcontact/core/laws.hpp"
 #include "epcontact/epcontact.h"
 #include "handles.hpp"
@@ -128,6 +129,7 @@ int32_t epc_law_scales_get(const epc_law* law, double effective_radius, epc_law_
         require_pointer(scales, "scales");
         require_struct_size(scales->struct_size, sizeof(epc_law_scales), "epc_law_scales");
         require_positive("effective_radius", effective_radius);
+        bounds::require_in_range("effective_radius", effective_radius, bounds::min_radius, bounds::max_radius, "m");
         epc_law_scales out{};
         out.struct_size = sizeof out;
         visit_law(law->law, [&](auto, const auto& p) {
@@ -198,6 +200,8 @@ int32_t epc_effective_radius(double radius1, double radius2, double* effective) 
         require_pointer(effective, "effective_radius");
         require_positive("radius1", radius1);
         require_positive("radius2", radius2);
+        bounds::require_in_range("radius1", radius1, bounds::min_radius, bounds::max_radius, "m");
+        bounds::require_in_range("radius2", radius2, bounds::min_radius, bounds::max_radius, "m");
         *effective = effective_radius(radius1, radius2);
     });
 }
@@ -207,6 +211,8 @@ int32_t epc_effective_mass(double mass1, double mass2, double* effective) {
         require_pointer(effective, "effective_mass");
         require_positive("mass1", mass1);
         require_positive("mass2", mass2);
+        if (!(mass1 <= bounds::max_mass)) bounds::fail_range("mass1", mass1, 0.0, bounds::max_mass, "kg");
+        if (!(mass2 <= bounds::max_mass)) bounds::fail_range("mass2", mass2, 0.0, bounds::max_mass, "kg");
         *effective = effective_mass(mass1, mass2);
     });
 }

@@ -6,14 +6,16 @@
 
 #include "epcontact/core/batch.hpp"
 #include "epcontact/core/error.hpp"
+#include "epcontact/core/input_bounds.hpp"
 
 namespace epcontact {
 
 double hertz_contact_time(double effective_modulus, double effective_radius, double effective_mass,
                           double impact_velocity) {
-    return 2.868 * std::pow(effective_mass * effective_mass /
-                                (effective_radius * effective_modulus * effective_modulus * impact_velocity),
-                            0.2);
+    // Factor by factor: m*², E*², R* v would under- or overflow at the ends of the bounds before the 1/5 power
+    // (fuzzing: R* v underflowed to 0 at v = 5e-324 m/s, t_H = Inf, so the relative step cap was infinite).
+    return 2.868 * std::pow(effective_mass / effective_modulus, 0.4) * std::pow(effective_radius, -0.2) *
+           std::pow(impact_velocity, -0.2);
 }
 
 namespace {
@@ -21,10 +23,17 @@ namespace {
 // t/2000 with t the shorter of the Hertz duration and the half period π √(m*/k) of the law's stiffness k at the
 // Hertz maximum overlap: a law much stiffer than Hertz (a linear spring with a large stiffness) would otherwise be
 // integrated beyond Verlet's stability limit, and a plastic law (softer) keeps the Hertz resolution.
+// The contact's time scales: `shorter` = min(t_H, π √(m*/k)) sets the automatic step, `longer` = max of the two
+// (a law much softer than Hertz lasts that long) bounds how many steps an impact may take (see normal_impact).
+struct TimeScales {
+    double shorter, longer;
+};
+
 template <class C, class Parameters>
-double automatic_time_step(const AnyLaw& law, const Parameters& p, double radius, double mass, double velocity) {
+TimeScales time_scales(const AnyLaw& law, const Parameters& p, double radius, double mass, double velocity) {
     const double hertz_time = hertz_contact_time(p.pair.effective_modulus, radius, mass, velocity);
-    double probe = std::pow(15.0 * mass * velocity * velocity / (16.0 * p.pair.effective_modulus * std::sqrt(radius)), 0.4);
+    // (15 m* v²/(16 E* √R*))^{2/5}, written so that v² cannot underflow.
+    double probe = std::pow(15.0 * mass / (16.0 * p.pair.effective_modulus * std::sqrt(radius)), 0.4) * std::pow(velocity, 0.8);
     probe = std::min(probe, law.max_overlap_ratio * radius);
     typename C::State fresh{};
     ContactInput in;
@@ -33,8 +42,11 @@ double automatic_time_step(const AnyLaw& law, const Parameters& p, double radius
     in.effective_mass = mass;
     in.normal = Vec3(0.0, 0.0, 1.0);
     const double stiffness = C::update(p, law.effect_parameters, in, fresh).normal.stiffness;
-    const double spring_time = stiffness > 0.0 ? M_PI * std::sqrt(mass / stiffness) : hertz_time;
-    return std::min(hertz_time, spring_time) / 2000.0;
+    double spring_time = stiffness > 0.0 ? M_PI * std::sqrt(mass / stiffness) : hertz_time;
+    // A stiffness that underflowed at a denormal probe (v ~ 1e-320 m/s) says nothing about the contact: m*/k may
+    // overflow, and the step cap must not become infinite.
+    if (!std::isfinite(spring_time)) spring_time = hertz_time;
+    return TimeScales{std::min(hertz_time, spring_time), std::max(hertz_time, spring_time)};
 }
 
 }  // namespace
@@ -42,17 +54,37 @@ double automatic_time_step(const AnyLaw& law, const Parameters& p, double radius
 ImpactResult normal_impact(const AnyLaw& law, double effective_radius, double effective_mass,
                            double impact_velocity, double time_step, std::int64_t max_steps) {
     require_positive("effective_radius", effective_radius);
+    bounds::require_in_range("effective_radius", effective_radius, bounds::min_radius, bounds::max_radius, "m");
     require_positive("effective_mass", effective_mass);
+    if (!(effective_mass <= bounds::max_mass))
+        bounds::fail_range("effective_mass", effective_mass, 0.0, bounds::max_mass, "kg");
     require_positive("impact_velocity", impact_velocity);
+    if (!(impact_velocity <= bounds::max_speed))
+        bounds::fail_range("impact_velocity", impact_velocity, 0.0, bounds::max_speed, "m/s");
     if (time_step != 0.0) require_positive("time_step", time_step);
 
     return visit_composite(law, [&](auto composite, const auto& p) {
         using C = decltype(composite);
         ImpactResult result;
-        result.time_step = time_step > 0.0 ? time_step
-                                           : automatic_time_step<C>(law, p, effective_radius, effective_mass,
-                                                                    impact_velocity);
+        const TimeScales scales = time_scales<C>(law, p, effective_radius, effective_mass, impact_velocity);
+        // K3 (issue 10): a step so fine that the contact would need more than max_steps_per_contact_time steps is
+        // refused up front, rather than integrated for seconds (or minutes) before EPC_ERR_NO_CONVERGENCE.
+        if (time_step > 0.0 && !(time_step * max_steps_per_contact_time >= scales.shorter))
+            fail(Status::invalid_argument,
+                 "time_step = " + format_value(time_step) + ": finer than contact time / " +
+                     bounds::bound_text(max_steps_per_contact_time) + " = " +
+                     format_value(scales.shorter / max_steps_per_contact_time) + " s (contact time " +
+                     format_value(scales.shorter) + " s; 0 selects contact time / 2000)");
+        result.time_step = time_step > 0.0 ? time_step : scales.shorter / 2000.0;
         const double dt = result.time_step;
+        // An impact that has not ended after max_contact_times times the longer time scale will not end (an
+        // overdamped dashpot, e -> 0, creeps back without separating; a force that underflows never pushes back;
+        // adhesion may capture): it stops there, with EPC_ERR_NO_CONVERGENCE, in milliseconds at the automatic
+        // step. max_steps bounds it absolutely (a law much softer than Hertz at a fine step).
+        const double relative_cap = std::ceil(max_contact_times * scales.longer / dt);
+        const std::int64_t step_cap =
+            relative_cap < static_cast<double>(max_steps) ? std::max<std::int64_t>(static_cast<std::int64_t>(relative_cap), 1000)
+                                                          : max_steps;
         typename C::State state{};
         ContactInput in;
         in.effective_radius = effective_radius;
@@ -61,7 +93,7 @@ ImpactResult normal_impact(const AnyLaw& law, double effective_radius, double ef
         // δ is the overlap, u = dδ/dt the approach velocity; m* d²δ/dt² = −F(δ).
         double overlap = 0.0, velocity = impact_velocity, force = 0.0;
         bool touched = false;
-        for (std::int64_t step = 1; step <= max_steps; ++step) {
+        for (std::int64_t step = 1; step <= step_cap; ++step) {
             const double half = velocity - 0.5 * dt * force / effective_mass;
             overlap += dt * half;
             check_contact_inputs(law, overlap, effective_radius, 0);
@@ -84,7 +116,9 @@ ImpactResult normal_impact(const AnyLaw& law, double effective_radius, double ef
             }
         }
         fail(Status::no_convergence, "the impact at " + format_value(impact_velocity) + " m/s had not ended after " +
-                                         std::to_string(max_steps) + " steps of " + format_value(dt) + " s");
+                                         std::to_string(step_cap) + " steps of " + format_value(dt) + " s (" +
+                                         format_value(step_cap * dt / scales.longer) + " contact times of " +
+                                         format_value(scales.longer) + " s)");
     });
 }
 

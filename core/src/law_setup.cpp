@@ -5,6 +5,7 @@
 #include <string>
 
 #include "epcontact/core/error.hpp"
+#include "epcontact/core/input_bounds.hpp"
 
 namespace epcontact {
 
@@ -12,6 +13,8 @@ namespace {
 
 void validate_material(const std::string& prefix, const Material& m, bool yields) {
     require_positive(prefix + ".youngs_modulus", m.youngs_modulus);
+    // Magnitude bounds (input_bounds.hpp says why: δ_y/R* and F_y stay normal, forces finite, for every law).
+    bounds::require_in_range(prefix + ".youngs_modulus", m.youngs_modulus, bounds::min_modulus, bounds::max_modulus, "Pa");
     // ν = 0.5 (incompressible) makes several fitted relations singular; the spec's range is [0, 0.5).
     if (!(std::isfinite(m.poisson_ratio) && m.poisson_ratio >= 0.0 && m.poisson_ratio < 0.5))
         fail(Status::invalid_argument,
@@ -20,6 +23,9 @@ void validate_material(const std::string& prefix, const Material& m, bool yields
         require_positive(prefix + ".yield_stress", m.yield_stress);
     else
         require_non_negative(prefix + ".yield_stress", m.yield_stress);
+    // 0 (a law that does not yield) or the moduli's range: the linear laws size their default stiffness from it.
+    if (m.yield_stress != 0.0)
+        bounds::require_in_range(prefix + ".yield_stress", m.yield_stress, bounds::min_modulus, bounds::max_modulus, "Pa");
 }
 
 // Finite, >= 0 and <= limit.

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <string>
@@ -216,4 +217,199 @@ TEST(BadInput, ImpactArguments) {
     expect_error(epc_normal_impact(law.get(), 1e-3, 1e-3, 1.0, -1.0, &r), EPC_ERR_INVALID_ARGUMENT, {"time_step", "-1"});
     r.struct_size = 3;
     expect_error(epc_normal_impact(law.get(), 1e-3, 1e-3, 1.0, 0.0, &r), EPC_ERR_STRUCT_SIZE, {"epc_impact_result"});
+}
+
+// Magnitude bounds (docs/bad_input.md "Magnitude bounds", core/include/epcontact/core/input_bounds.hpp): each bound
+// itself is accepted, the next double beyond it is refused with EPC_ERR_INVALID_ARGUMENT and a message naming the
+// parameter and its exact value, and nothing is written.
+namespace {
+
+double above(double x) { return std::nextafter(x, infinite); }
+double below(double x) { return std::nextafter(x, 0.0); }
+std::string exact(double v) {
+    char buffer[40];
+    std::snprintf(buffer, sizeof buffer, "%.17g", v);
+    return buffer;
+}
+
+int32_t create_status(const epc_law_config& c) {
+    epc_law* law = reinterpret_cast<epc_law*>(0x1);
+    const int32_t s = epc_law_create(&c, &law);
+    if (s == EPC_OK) epc_law_destroy(&law);
+    else EXPECT_EQ(law, nullptr);
+    return s;
+}
+
+}  // namespace
+
+TEST(MagnitudeBounds, MaterialModuliAndYieldStress) {
+    struct Case {
+        const char* name;
+        double epc_material::*member;
+        double E, sy;  // the other two values of the material at this bound
+    };
+    for (int body = 1; body <= 2; ++body) {
+        for (int32_t id : {EPC_LAW_HERTZ, EPC_LAW_THORNTON}) {
+            for (double bound : {1e-6, 1e15}) {
+                const double outside = bound < 1 ? below(bound) : above(bound);
+                for (const char* field : {"youngs_modulus", "yield_stress"}) {
+                    if (id == EPC_LAW_HERTZ && std::string(field) == "yield_stress" && bound < 1) continue;
+                    auto make = [&](double value) {
+                        epc_law_config c = ref::config(id, ref::steel_on_flat());
+                        if (body == 2) {
+                            c.second_body = EPC_BODY_SPHERE;
+                            c.material2 = c.material1;
+                        }
+                        epc_material& m = body == 1 ? c.material1 : c.material2;
+                        // The other modulus at the same bound: E = σ_y at the edge is still a valid law.
+                        m.youngs_modulus = m.yield_stress = bound;
+                        (std::string(field) == "youngs_modulus" ? m.youngs_modulus : m.yield_stress) = value;
+                        return c;
+                    };
+                    const std::string param = std::string("material") + char('0' + body) + "." + field;
+                    EXPECT_EQ(create_status(make(bound)), EPC_OK) << param << " = " << bound << ": " << epc_last_error();
+                    expect_error(create_status(make(outside)), EPC_ERR_INVALID_ARGUMENT,
+                                 {param + " = " + exact(outside), "must be in [1e-06, 1e+15] Pa"});
+                }
+            }
+        }
+    }
+    // An elastic law still takes σ_y = 0; a denormal σ_y is refused even there.
+    epc_law_config c = ref::config(EPC_LAW_HERTZ, ref::steel_on_flat());
+    c.material1.yield_stress = 0;
+    EXPECT_EQ(create_status(c), EPC_OK);
+    c.material1.yield_stress = 5e-324;
+    expect_error(create_status(c), EPC_ERR_INVALID_ARGUMENT, {"material1.yield_stress = 4.9406564584124654e-324"});
+}
+
+TEST(MagnitudeBounds, LinearStiffnessParameter) {
+    for (int32_t id : {EPC_LAW_WALTON_BRAUN, EPC_LAW_LUDING}) {
+        epc_law_config c = ref::config(id, ref::steel_on_flat());
+        c.parameter_count = 1;
+        c.parameters[0] = 1e25;
+        EXPECT_EQ(create_status(c), EPC_OK) << epc_last_error();
+        c.parameters[0] = above(1e25);
+        expect_error(create_status(c), EPC_ERR_INVALID_ARGUMENT, {"parameters[0]", exact(above(1e25)), "<= 1e+25 N/m"});
+    }
+}
+
+TEST(MagnitudeBounds, RadiusAndMassAtEveryEntryPoint) {
+    auto law = ref::make_law(EPC_LAW_THORNTON, ref::steel_on_flat());
+    for (double bound : {1e-12, 1e6}) {
+        const double outside = bound < 1 ? below(bound) : above(bound);
+        epc_contact* c = nullptr;
+        ASSERT_EQ(epc_contact_create(law.get(), bound, 1e30, &c), EPC_OK) << epc_last_error();
+        double force = -7;
+        EXPECT_EQ(epc_contact_update(c, 0.5 * bound, &force, nullptr, nullptr), EPC_OK) << epc_last_error();
+        EXPECT_TRUE(std::isfinite(force) && force > 0) << force;
+        epc_contact_destroy(&c);
+        c = reinterpret_cast<epc_contact*>(0x1);
+        expect_error(epc_contact_create(law.get(), outside, 0.0, &c), EPC_ERR_INVALID_ARGUMENT,
+                     {"effective_radius = " + exact(outside), "must be in [1e-12, 1e+06] m"});
+        EXPECT_EQ(c, nullptr);
+        epc_law_scales sc{};
+        sc.struct_size = sizeof sc;
+        EXPECT_EQ(epc_law_scales_get(law.get(), bound, &sc), EPC_OK);
+        expect_error(epc_law_scales_get(law.get(), outside, &sc), EPC_ERR_INVALID_ARGUMENT, {"effective_radius"});
+        double r = -7;
+        EXPECT_EQ(epc_effective_radius(bound, bound, &r), EPC_OK);
+        expect_error(epc_effective_radius(bound, outside, &r), EPC_ERR_INVALID_ARGUMENT, {"radius2 = " + exact(outside)});
+        // The batch: the branch-free pass and the message pass agree on the same rule.
+        double overlap[2] = {1e-13, 1e-13}, radius[2] = {1e-3, bound}, force2[2] = {-7, -7}, state[4] = {0, 0, 0, 0};
+        epc_batch b;
+        epc_batch_init(&b);
+        b.count = 2;
+        b.overlap = overlap;
+        b.effective_radius = radius;
+        b.state = state;
+        b.state_slot_stride = 1;
+        b.state_contact_stride = 2;
+        b.force = force2;
+        EXPECT_EQ(epc_batch_update(law.get(), &b), EPC_OK) << epc_last_error();
+        radius[1] = outside;
+        force2[0] = force2[1] = -7;
+        const double state_before[4] = {state[0], state[1], state[2], state[3]};
+        expect_error(epc_batch_update(law.get(), &b), EPC_ERR_INVALID_ARGUMENT, {"effective_radius[1] = " + exact(outside)});
+        EXPECT_EQ(force2[0], -7.0);
+        for (int k = 0; k < 4; ++k) EXPECT_EQ(state[k], state_before[k]);
+    }
+    epc_contact* c = reinterpret_cast<epc_contact*>(0x1);
+    expect_error(epc_contact_create(law.get(), 1e-3, above(1e30), &c), EPC_ERR_INVALID_ARGUMENT,
+                 {"effective_mass = " + exact(above(1e30)), "1e+30] kg"});
+    double m = -7;
+    EXPECT_EQ(epc_effective_mass(1e30, 1e30, &m), EPC_OK);
+    expect_error(epc_effective_mass(above(1e30), 1.0, &m), EPC_ERR_INVALID_ARGUMENT, {"mass1 = " + exact(above(1e30))});
+}
+
+TEST(MagnitudeBounds, EffectInputs) {
+    epc_law_config cfg = ref::config(EPC_LAW_HERTZ, ref::steel_on_flat());
+    cfg.effects = EPC_EFFECT_DAMPING | EPC_EFFECT_TANGENTIAL | EPC_EFFECT_ROLLING;
+    cfg.restitution = 0.5;
+    cfg.friction_coefficient = 0.3;
+    cfg.rolling_friction = 0.01;
+    epc_law* raw = nullptr;
+    ASSERT_EQ(epc_law_create(&cfg, &raw), EPC_OK) << epc_last_error();
+    ref::LawPtr law(raw);
+    auto contact = ref::make_contact(law.get(), 1e-3, 1e-3);
+    struct Case {
+        const char* word;
+        std::function<void(epc_contact_input&, double)> set;
+        double bound;
+    };
+    const std::vector<Case> cases = {
+        {"overlap_rate[0]", [](epc_contact_input& in, double v) { in.overlap_rate = v; }, 1e6},
+        {"overlap_rate[0]", [](epc_contact_input& in, double v) { in.overlap_rate = -v; }, 1e6},
+        {"tangential_increment[0][1]", [](epc_contact_input& in, double v) { in.tangential_increment[1] = v; }, 1e6},
+        {"rotation_increment[0][2]", [](epc_contact_input& in, double v) { in.rotation_increment[2] = -v; }, 1e6},
+    };
+    for (const auto& k : cases) {
+        epc_contact_input in{};
+        in.struct_size = sizeof in;
+        in.overlap = 1e-7;
+        in.normal[2] = 1;
+        epc_contact_output out{};
+        out.struct_size = sizeof out;
+        k.set(in, k.bound);
+        EXPECT_EQ(epc_contact_update_effects(contact.get(), &in, &out), EPC_OK) << k.word << ": " << epc_last_error();
+        EXPECT_TRUE(std::isfinite(out.force) && std::isfinite(out.tangential_force[0]) &&
+                    std::isfinite(out.rolling_torque[0]));
+        std::vector<double> before(8), after(8);
+        ASSERT_EQ(epc_contact_get_state(contact.get(), before.data(), 8), EPC_OK);
+        k.set(in, above(k.bound));
+        out.force = -7;
+        expect_error(epc_contact_update_effects(contact.get(), &in, &out), EPC_ERR_INVALID_ARGUMENT,
+                     {k.word, exact(above(k.bound)).substr(0, 8), "<= 1e+06"});
+        EXPECT_EQ(out.force, -7.0);
+        ASSERT_EQ(epc_contact_get_state(contact.get(), after.data(), 8), EPC_OK);
+        EXPECT_EQ(after, before) << k.word;
+    }
+    // Damping mass: the contact's m*, checked per update against the same bound as at creation.
+    auto heavy = ref::make_contact(law.get(), 1e-3, 1e30);
+    epc_contact_input in{};
+    in.struct_size = sizeof in;
+    in.overlap = 1e-7;
+    in.overlap_rate = -1e6;
+    in.normal[2] = 1;
+    epc_contact_output out{};
+    out.struct_size = sizeof out;
+    EXPECT_EQ(epc_contact_update_effects(heavy.get(), &in, &out), EPC_OK) << epc_last_error();
+    EXPECT_TRUE(std::isfinite(out.force));
+}
+
+TEST(MagnitudeBounds, ImpactVelocityAndMass) {
+    auto law = ref::make_law(EPC_LAW_HERTZ, ref::steel_on_flat());
+    epc_impact_result r{};
+    r.struct_size = sizeof r;
+    r.restitution = -7;
+    expect_error(epc_normal_impact(law.get(), 1e-3, 1e-3, above(1e6), 0.0, &r), EPC_ERR_INVALID_ARGUMENT,
+                 {"impact_velocity = " + exact(above(1e6)), "1e+06] m/s"});
+    expect_error(epc_normal_impact(law.get(), 1e-3, above(1e30), 1.0, 0.0, &r), EPC_ERR_INVALID_ARGUMENT,
+                 {"effective_mass = " + exact(above(1e30))});
+    expect_error(epc_normal_impact(law.get(), above(1e6), 1.0, 1.0, 0.0, &r), EPC_ERR_INVALID_ARGUMENT,
+                 {"effective_radius = " + exact(above(1e6))});
+    EXPECT_EQ(r.restitution, -7.0);
+    // At the bounds themselves the impact runs (or leaves the law's range): never a non-finite answer.
+    const int32_t s = epc_normal_impact(law.get(), 1e6, 1e30, 1e6, 0.0, &r);
+    EXPECT_TRUE(s == EPC_OK || s == EPC_ERR_OVERLAP_RANGE) << epc_last_error();
+    if (s == EPC_OK) EXPECT_TRUE(std::isfinite(r.restitution) && std::isfinite(r.max_force));
 }

@@ -3,7 +3,10 @@
 // (V_i/V_y)² = 1 + 2.5x + (15/8)x² and e² = (1 + 1.5x)² / (√(1+x) (V_i/V_y)²).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "reference.hpp"
 
@@ -70,4 +73,40 @@ TEST_F(Impact, HalvingTheTimeStepConvergesTheRestitution) {
                  e4 = impact(v, coarse / 4).restitution;
     EXPECT_LT(std::fabs(e4 - e2), std::fabs(e2 - e1) + 1e-12);
     EXPECT_NEAR(e4, thornton_restitution(10.0), 0.005);
+}
+
+// K3 (issue 10): impacts that cannot end stop after 100 contact times, in milliseconds, with
+// EPC_ERR_NO_CONVERGENCE; a given step finer than contact time / 1e6 is refused up front.
+TEST_F(Impact, ImpactsThatCannotEndStopQuickly) {
+    auto timed = [](auto&& call) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const int32_t s = call();
+        return std::make_pair(s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    };
+    epc_impact_result r{};
+    r.struct_size = sizeof r;
+    r.restitution = -7;
+    // Overdamped: e = 1e-99 creeps back towards δ = 0 without ever separating.
+    epc_law_config c = ref::config(EPC_LAW_HERTZ, pair);
+    c.effects = EPC_EFFECT_DAMPING;
+    c.restitution = 1e-99;
+    epc_law* raw = nullptr;
+    ASSERT_EQ(epc_law_create(&c, &raw), EPC_OK);
+    ref::LawPtr damped(raw);
+    auto [s1, t1] = timed([&] { return epc_normal_impact(damped.get(), R, mass, 1.0, 0.0, &r); });
+    EXPECT_EQ(s1, EPC_ERR_NO_CONVERGENCE) << epc_last_error();
+    EXPECT_NE(std::string(epc_last_error()).find("contact times"), std::string::npos) << epc_last_error();
+    EXPECT_LT(t1, 1.0);
+    // A velocity so small that the force underflows: the contact never pushes back.
+    auto [s2, t2] = timed([&] { return epc_normal_impact(law.get(), R, mass, 1e-300, 0.0, &r); });
+    EXPECT_EQ(s2, EPC_ERR_NO_CONVERGENCE) << epc_last_error();
+    EXPECT_LT(t2, 1.0);
+    EXPECT_EQ(r.restitution, -7.0);
+    // A step finer than contact time / 1e6 is refused, naming the step; 1e5 steps per contact time still run.
+    const double dt = impact(0.5 * vy).time_step;  // contact time / 2000
+    auto [s3, t3] = timed([&] { return epc_normal_impact(law.get(), R, mass, 0.5 * vy, dt / 1000, &r); });
+    EXPECT_EQ(s3, EPC_ERR_INVALID_ARGUMENT) << epc_last_error();
+    EXPECT_NE(std::string(epc_last_error()).find("time_step = "), std::string::npos) << epc_last_error();
+    EXPECT_LT(t3, 0.1);
+    EXPECT_NEAR(impact(0.5 * vy, dt / 50).restitution, 1.0, 1e-4);
 }

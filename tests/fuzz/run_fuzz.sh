@@ -14,8 +14,9 @@ jobs=${EPC_FUZZ_JOBS:-1}
 # A fixed seed by default, so that the bounded CI run explores the same inputs every time (a failure there is
 # reproducible); EPC_FUZZ_SEED=0 lets libFuzzer pick one, as a longer run on demand should.
 seed=${EPC_FUZZ_SEED:-20261213}
-# -timeout=300: an impact of a very soft law at a fine explicit time step may run to the library's own cap of 10^8
-# steps (EPC_ERR_NO_CONVERGENCE), which under the sanitizers takes tens of seconds: slow, bounded, not a hang.
+# -timeout=300: a generous margin. An impact that cannot end stops at the library's own cap (100 contact times, at
+# most 10^7 steps, EPC_ERR_NO_CONVERGENCE): well under a second in a release build, a few seconds under the
+# sanitizers at worst.
 
 # Only tests/fuzz is configured: the other test folders are not needed for this one target.
 skip=()

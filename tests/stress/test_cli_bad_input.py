@@ -78,7 +78,8 @@ def test_dy_on_a_law_without_yield():
     (["--density", "7850", "--velocities", "0"], ["impact_velocity", "0"]),
     (["--density", "7850", "--velocities", "-1"], ["impact_velocity", "-1"]),
     (["--density", "7850", "--velocities", "1", "--time-step", "-1"], ["time_step", "-1"]),
-    (["--density", "7850", "--velocities", "1e7"], ["overlap", "exceeds"]),
+    (["--density", "7850", "--velocities", "1e6"], ["overlap", "exceeds"]),
+    (["--density", "7850", "--velocities", "1e7"], ["impact_velocity", "1e+06] m/s"]),  # magnitude bound
 ])
 def test_restitution_arguments_are_rejected(extra, words):
     p = run("restitution", "--law", "thornton", *STEEL, *extra)

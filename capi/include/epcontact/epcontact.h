@@ -301,8 +301,10 @@ EPC_API int32_t epc_batch_update(const epc_law* law, const epc_batch* batch);
  * Two bodies approach at impact_velocity (m/s, > 0); the contact starts at overlap 0 and ends when the force is
  * zero and the bodies separate. time_step = 0 chooses dt = min(t_H, π √(m* / k)) / 2000, with t_H the Hertz contact
  * duration 2.868 (m*² / (R* E*² v))^{1/5} at the impact velocity and k the law's stiffness at the Hertz maximum
- * overlap (a law much stiffer than Hertz stays resolved); else give dt > 0. Fails EPC_ERR_NO_CONVERGENCE
- * if the contact has not ended within 10^8 steps.
+ * overlap (a law much stiffer than Hertz stays resolved); else give dt > 0, at least the shorter of those two
+ * times / 10^6 (a finer step fails EPC_ERR_INVALID_ARGUMENT). Fails EPC_ERR_NO_CONVERGENCE if the contact has not
+ * ended within 100 times the longer of those two times, or 10^7 steps: no call runs for more than about a second.
+ * Inputs are within the magnitude bounds of docs/bad_input.md (impact_velocity <= 1e6 m/s, ...).
  * ------------------------------------------------------------------------------------------------------- */
 typedef struct epc_impact_result {
     int64_t struct_size;

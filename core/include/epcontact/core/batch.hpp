@@ -9,6 +9,7 @@
 
 #include "epcontact/core/composite.hpp"
 #include "epcontact/core/error.hpp"
+#include "epcontact/core/input_bounds.hpp"
 #include "epcontact/core/laws.hpp"
 #include "epcontact/core/response.hpp"
 
@@ -54,22 +55,30 @@ std::string indexed(const char* array, std::int64_t i);
 // The acceptance tests of check_contact_inputs and check_effect_inputs without their messages. Written with & so
 // that the batch's first validation pass has no data-dependent branches: a valid batch (the normal case) costs one
 // read of its inputs; only an invalid one is scanned again, contact by contact, for the message.
+// The same rules as the slow path below, in the same order of precedence (only the message differs): R* in
+// [min_radius, max_radius] (input_bounds.hpp), the overlap finite and within the law's range.
 inline bool contact_inputs_valid(const AnyLaw& law, double overlap, double effective_radius) noexcept {
-    return std::isfinite(effective_radius) & (effective_radius > 0.0) & std::isfinite(overlap) &
+    return bounds::in_range(effective_radius, bounds::min_radius, bounds::max_radius) & std::isfinite(overlap) &
            !(overlap > law.max_overlap_ratio * effective_radius);
+}
+
+inline bool increments_valid(const Vec3& v) noexcept {
+    return bounds::within(v.x(), bounds::max_increment) & bounds::within(v.y(), bounds::max_increment) &
+           bounds::within(v.z(), bounds::max_increment);
 }
 
 template <class C>
 bool effect_inputs_valid(const ContactInput& in) noexcept {
     bool valid = true;
     if constexpr (C::has_damping)
-        valid &= std::isfinite(in.effective_mass) & (in.effective_mass > 0.0) & std::isfinite(in.overlap_rate);
+        valid &= (in.effective_mass > 0.0) & (in.effective_mass <= bounds::max_mass) &
+                 bounds::within(in.overlap_rate, bounds::max_speed);
     if constexpr (C::has_tangential || C::has_rolling) {
         const double norm = in.normal.norm();
         valid &= std::isfinite(norm) & (std::fabs(norm - 1.0) <= 1e-6);
     }
-    if constexpr (C::has_tangential) valid &= in.tangential_increment.allFinite();
-    if constexpr (C::has_rolling) valid &= in.rotation_increment.allFinite();
+    if constexpr (C::has_tangential) valid &= increments_valid(in.tangential_increment);
+    if constexpr (C::has_rolling) valid &= increments_valid(in.rotation_increment);
     return valid;
 }
 
@@ -78,6 +87,8 @@ inline void check_contact_inputs(const AnyLaw& law, double overlap, double effec
     if (!(std::isfinite(effective_radius) && effective_radius > 0.0))
         fail(Status::invalid_argument, indexed("effective_radius", i) + " = " + format_value(effective_radius) +
                                            ": must be finite and > 0");
+    if (!bounds::in_range(effective_radius, bounds::min_radius, bounds::max_radius))
+        bounds::fail_range(indexed("effective_radius", i), effective_radius, bounds::min_radius, bounds::max_radius, "m");
     if (!std::isfinite(overlap))
         fail(Status::invalid_argument, indexed("overlap", i) + " = " + format_value(overlap) + ": must be finite");
     if (overlap > law.max_overlap_ratio * effective_radius)
@@ -87,6 +98,14 @@ inline void check_contact_inputs(const AnyLaw& law, double overlap, double effec
                                         format_value(law.max_overlap_ratio * effective_radius) + " m");
 }
 
+// An increment: finite ("is not finite", as before the bounds), then each component within max_increment.
+inline void check_increment(const Vec3& v, const char* name, std::int64_t i, const char* unit) {
+    if (!v.allFinite()) fail(Status::invalid_argument, indexed(name, i) + " is not finite");
+    for (int k = 0; k < 3; ++k)
+        if (!bounds::within(v[k], bounds::max_increment))
+            bounds::fail_magnitude(indexed(name, i) + "[" + std::to_string(k) + "]", v[k], bounds::max_increment, unit);
+}
+
 // Checks the inputs of the effects C has: finite rate and mass > 0 (damping), a unit normal and finite increments.
 template <class C>
 void check_effect_inputs(const ContactInput& in, std::int64_t i) {
@@ -94,9 +113,13 @@ void check_effect_inputs(const ContactInput& in, std::int64_t i) {
         if (!(std::isfinite(in.effective_mass) && in.effective_mass > 0.0))
             fail(Status::invalid_argument, indexed("effective_mass", i) + " = " + format_value(in.effective_mass) +
                                                ": must be finite and > 0 for damping");
+        if (!(in.effective_mass <= bounds::max_mass))
+            bounds::fail_range(indexed("effective_mass", i), in.effective_mass, 0.0, bounds::max_mass, "kg");
         if (!std::isfinite(in.overlap_rate))
             fail(Status::invalid_argument,
                  indexed("overlap_rate", i) + " = " + format_value(in.overlap_rate) + ": must be finite");
+        if (!bounds::within(in.overlap_rate, bounds::max_speed))
+            bounds::fail_magnitude(indexed("overlap_rate", i), in.overlap_rate, bounds::max_speed, "m/s");
     }
     if constexpr (C::has_tangential || C::has_rolling) {
         const double norm = in.normal.norm();
@@ -104,12 +127,8 @@ void check_effect_inputs(const ContactInput& in, std::int64_t i) {
             fail(Status::invalid_argument, indexed("normal", i) + " has length " + format_value(norm) +
                                                ": must be a unit vector (within 1e-6)");
     }
-    if constexpr (C::has_tangential)
-        if (!in.tangential_increment.allFinite())
-            fail(Status::invalid_argument, indexed("tangential_increment", i) + " is not finite");
-    if constexpr (C::has_rolling)
-        if (!in.rotation_increment.allFinite())
-            fail(Status::invalid_argument, indexed("rotation_increment", i) + " is not finite");
+    if constexpr (C::has_tangential) check_increment(in.tangential_increment, "tangential_increment", i, "m");
+    if constexpr (C::has_rolling) check_increment(in.rotation_increment, "rotation_increment", i, "rad");
 }
 
 template <class C>

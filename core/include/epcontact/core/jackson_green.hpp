@@ -117,7 +117,15 @@ struct JacksonGreen {
         const YieldingBody body = yielding_body(setup);
         p.yield_ratio = yield_overlap_per_radius(p.pair.effective_modulus, p.pair.yield_pressure);
         p.pressure_factor = body.yield_pressure_factor;
-        p.exponent_b = 0.14 * std::exp(23.0 * body.yield_stress / body.plane_strain_modulus);
+        // The contact-radius fit B = 0.14 exp(23 σ_y/E') is FEM-fitted for yield strains ~1e-3; at σ_y/E' = 1 (inside
+        // the magnitude bounds) B = 1.4e9 and (x/1.9)^{B/2} overflows to Inf (stress test MagnitudeBounds found it).
+        // Up to σ_y/E' = 0.1 (B <= 1.4, ten times any real material's yield strain) every power stays finite.
+        const double yield_strain = body.yield_stress / body.plane_strain_modulus;
+        if (!(yield_strain <= 0.1))
+            fail(Status::unsupported, std::string(name) + ": yield_stress / (E/(1-nu^2)) = " + format_value(yield_strain) +
+                                          " (yield_stress = " + format_value(body.yield_stress) +
+                                          " Pa): must be <= 0.1 for the fit's contact radius (B = 0.14 exp(23 sigma_y/E'))");
+        p.exponent_b = 0.14 * std::exp(23.0 * yield_strain);
         p.radius_scale = body.plane_strain_modulus / p.pair.effective_modulus;
         p.unloading = model_choice(setup, name, 0, parameter_names[0], 2,
                                    "0 (Jackson-Chusoipin-Green 2005) or 1 (Etsion-Kligerman-Kadin 2005)");

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "epcontact/core/error.hpp"
+#include "epcontact/core/input_bounds.hpp"
 #include "epcontact/core/law_parameters.hpp"
 #include "epcontact/core/law_setup.hpp"
 
@@ -30,6 +31,10 @@ inline LinearStiffness linear_loading_stiffness(const LawSetup& setup, const cha
     const double given = parameter_or(setup, k, 0.0);
     if (given != 0.0) {
         if (!(given > 0.0)) fail_parameter(law, k, name, given, "must be > 0 N/m (0 selects (2 pi/3) p_y R*)");
+        // Upper bound (input_bounds.hpp): with luding's k2max/k1 <= 1e6 forces stay <= 1e37 N on R* <= 1e6 m.
+        if (!(given <= bounds::max_stiffness))
+            fail_parameter(law, k, name, given, "must be <= " + bounds::bound_text(bounds::max_stiffness) +
+                                                    " N/m (magnitude bounds, docs/bad_input.md)");
         return LinearStiffness{given, 0.0};
     }
     if (!has_yield)
