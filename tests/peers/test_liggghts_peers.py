@@ -8,7 +8,7 @@ differences); epcontact runs through its own command-line tool (EPCONTACT_CLI), 
     in order (the history sees the same path), i.e. our force-time curve on LIGGGHTS's time axis.
 
 Cases: two identical spheres ("pair") and a sphere on a plane wall of the same material ("wall"; for us a second
-sphere of radius 1e9 m, so E* is the pair's and R*, m* are the sphere's to 1e-12).
+sphere of radius 1e6 m, the largest the library accepts, so E* is the pair's and R*, m* are the sphere's to 1e-9).
   - LIGGGHTS hooke/hysteresis vs our luding, with δ_max below and far above δ* (where LIGGGHTS's reading, which our
     law follows, differs from a literal reading of the spec): restitution, δ_max, and the force at every step.
   - LIGGGHTS thornton_ning (surface energy 0) vs our thornton: thornton_ning unloads on R* instead of Thornton's R_un
@@ -61,7 +61,7 @@ def pair_flags(law, geometry, parameters=None):
              "--poisson-ratio", repr(MATERIAL["poisson_ratio"]), "--yield-stress", repr(SIGMA_Y),
              "--radius", repr(MATERIAL["radius"]), "--second-body", "sphere"]
     if geometry == "wall":
-        flags += ["--radius2", "1e9"]  # a plane of the sphere's material: E* of the pair, R* = R, m* = m
+        flags += ["--radius2", "1e6"]  # a plane of the sphere's material: E* of the pair, R* = R, m* = m
     if parameters:
         flags += ["--parameters", ",".join(repr(p) for p in parameters)]
     return flags
