@@ -56,12 +56,21 @@ def cli(*args):
     return [dict(zip(head, line.split(","))) for line in lines[1:]]
 
 
+WALL_RADIUS = 1e6  # m: our stand-in for LIGGGHTS's plane wall, the largest radius the library accepts
+
+
+def our_effective_radius(geometry):
+    """R* of our pair: the wall's stand-in sphere makes it R·R_w/(R + R_w), 1e-9 below LIGGGHTS's R."""
+    r = MATERIAL["radius"]
+    return r * WALL_RADIUS / (r + WALL_RADIUS) if geometry == "wall" else r / 2.0
+
+
 def pair_flags(law, geometry, parameters=None):
     flags = ["--law", law, "--youngs-modulus", repr(MATERIAL["youngs_modulus"]),
              "--poisson-ratio", repr(MATERIAL["poisson_ratio"]), "--yield-stress", repr(SIGMA_Y),
              "--radius", repr(MATERIAL["radius"]), "--second-body", "sphere"]
     if geometry == "wall":
-        flags += ["--radius2", "1e6"]  # a plane of the sphere's material: E* of the pair, R* = R, m* = m
+        flags += ["--radius2", repr(WALL_RADIUS)]  # a plane of the sphere's material: E* of the pair, R* = R, m* = m
     if parameters:
         flags += ["--parameters", ",".join(repr(p) for p in parameters)]
     return flags
@@ -154,7 +163,8 @@ class ThorntonAgainstThorntonNing(unittest.TestCase):
         self.assertLess(worst, 2e-3)
         self.assertGreater(len(plastic), 50)
         self.assertLess(abs(rel(slope_l, slope_closed)), 1e-9)
-        self.assertLess(abs(rel(slope_o, slope_closed)), 1e-9)
+        # Our slope against the same closed form on our own R* (the wall's stand-in sphere is finite).
+        self.assertLess(abs(rel(slope_o, slope_closed * our_effective_radius(geometry) / eff["R_star"])), 1e-9)
         self.assertLess(abs(rel(res["restitution"], e_l_form)), 2e-3)
         self.assertLess(abs(rel(imp["restitution"], e_t_form)), 1e-5)
         self.assertLess(abs(res["restitution"] / imp["restitution"] - e_l_form / e_t_form), 3e-3)
