@@ -147,6 +147,54 @@ TEST_F(ThorntonContact, ImpossibleStatesAreRejected) {
     expect_error(epc_contact_get_state(contact.get(), small, 1), EPC_ERR_CAPACITY, {"capacity", "1"});
 }
 
+// K9 (issue 10): a stored state no update can produce — an overlap beyond the law range R*, a force above the
+// Hertz force at the stored maximum (an elastic–plastic contact never carries more than the elastic one), an
+// absurd coefficient — is refused, so a forged checkpoint cannot overflow an unloading curve to Inf.
+TEST_F(ThorntonContact, StatesNoUpdateCanProduceAreRejected) {
+    const auto before = state();
+    const double e_star = 210e9 / (1.0 - 0.3 * 0.3), max_overlap = 1e-4 * R * 100;  // 10 % of R*, far beyond δ_y
+    const double hertz = 4.0 / 3.0 * e_star * std::sqrt(R) * std::pow(max_overlap, 1.5);
+    const std::vector<std::vector<double>> forged = {{2 * R, 1.0}, {max_overlap, 1e300}, {max_overlap, 1.01 * hertz}};
+    for (const auto& s : forged) {
+        expect_error(epc_contact_set_state(contact.get(), s.data(), 2), EPC_ERR_INVALID_STATE,
+                     {"max_overlap_m", "effective_radius", "Hertz"});
+        EXPECT_EQ(state(), before);
+    }
+    const std::vector<double> plausible = {max_overlap, 0.99 * hertz};  // below Hertz: a state a law could hold
+    EXPECT_EQ(epc_contact_set_state(contact.get(), plausible.data(), 2), EPC_OK) << epc_last_error();
+    double force = 0;
+    EXPECT_EQ(epc_contact_update(contact.get(), 0.5 * max_overlap, &force, nullptr, nullptr), EPC_OK);
+    EXPECT_TRUE(std::isfinite(force));
+}
+
+TEST(BadInput, EveryLawRefusesAStoredOverlapBeyondItsRange) {
+    const double R = 1e-3;
+    for (int32_t index = 0; index < epc_law_count(); ++index) {
+        epc_law_info info{};
+        info.struct_size = sizeof info;
+        ASSERT_EQ(epc_law_info_get(index, &info), EPC_OK);
+        ref::LawPtr law = ref::make_law(info.law, ref::steel_on_flat());
+        int64_t size = 0;
+        ASSERT_EQ(epc_law_state_size(law.get(), &size), EPC_OK);
+        if (size == 0) continue;  // hertz keeps nothing
+        ref::ContactPtr contact = ref::make_contact(law.get(), R);
+        std::vector<double> before(size), forged(size, 0.0), after(size);
+        ASSERT_EQ(epc_contact_get_state(contact.get(), before.data(), size), EPC_OK);
+        forged[0] = 2 * R;  // slot 0 is an overlap for every law (maximum or residual)
+        expect_error(epc_contact_set_state(contact.get(), forged.data(), size), EPC_ERR_INVALID_STATE,
+                     {"effective_radius"});
+        ASSERT_EQ(epc_contact_get_state(contact.get(), after.data(), size), EPC_OK);
+        EXPECT_EQ(after, before) << info.name;
+    }
+}
+
+TEST(BadInput, RathboneRefusesAbsurdUnloadingCoefficients) {
+    ref::LawPtr law = ref::make_law(EPC_LAW_RATHBONE, ref::steel_on_flat());
+    ref::ContactPtr contact = ref::make_contact(law.get(), 1e-3);
+    const std::vector<double> forged = {1e-6, 1e250, 1.0};  // (δ_res, A, B): A far above what an update stores
+    expect_error(epc_contact_set_state(contact.get(), forged.data(), 3), EPC_ERR_INVALID_STATE, {"e+249", "1e200"});
+}
+
 TEST(BadInput, ContactCreation) {
     auto law = ref::make_law(EPC_LAW_THORNTON, ref::steel_on_flat());
     epc_contact* c = nullptr;

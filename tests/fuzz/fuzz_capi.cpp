@@ -52,16 +52,15 @@ namespace {
 //      100 contact times (milliseconds at the automatic step), a given dt finer than contact time / 1e6 is refused,
 //      and 1e7 steps is the absolute cap. (Fuzzing then found v = 5e-324 m/s: R* v underflowed in t_H, t_H = Inf,
 //      the relative cap was infinite: 2e7 steps, 13 s under ASan; fixed, regressions/k10-*.) No longer steered.
-//   K9 (open; core laws' check_state): epc_contact_set_state accepts a normal-law state of any finite magnitude, so
-//      a forged state of absurd magnitude (thornton F_max = 1e300 N at δ_max = 1e-4 m) can overflow the unloading
-//      curve. No update produces such a state. Steered: fuzzed state values are clamped to ±1e30.
+//   K9 (core laws' state_valid; fixed): epc_contact_set_state accepted a normal-law state of any finite magnitude,
+//      so a forged state (thornton F_max = 1e300 N at δ_max = 1e-4 m) could overflow the unloading curve. Stored
+//      states are now bounded by what an update can produce (core/include/epcontact/core/stored_state.hpp). No
+//      longer steered.
 const bool strict = [] {
     const char* s = std::getenv("EPC_FUZZ_STRICT");
     return s && *s && *s != '0';
 }();
 const bool trace = std::getenv("EPC_FUZZ_TRACE") != nullptr; // EPC_FUZZ_TRACE=1: print configs and updates
-
-double steer_state(double x) { return !strict && std::fabs(x) > 1e30 ? std::copysign(1e30, x) : x; }  // K9
 
 // What the failing call was about, printed with a violation (kept as numbers: formatting on every call is slow).
 struct Context {
@@ -363,7 +362,7 @@ void run(fuzz::Input& in) {
             const int64_t i = in.byte() % n, k = in.byte() % slots;
             std::vector<double> s(slots);
             FUZZ_CHECK(epc_contact_get_state(contacts[i], s.data(), slots) == EPC_OK, "get_state");
-            s[k] = steer_state(in.chance(128) ? in.special() : s[k] * (1 + (2 * in.unit() - 1)));
+            s[k] = in.chance(128) ? in.special() : s[k] * (1 + (2 * in.unit() - 1));
             const int32_t st = epc_contact_set_state(contacts[i], s.data(), slots);
             if (st == EPC_OK) {
                 for (int64_t q = 0; q < slots; ++q) slot(i, q) = s[q];

@@ -49,6 +49,7 @@
 #include <string>
 
 #include "epcontact/core/error.hpp"
+#include "epcontact/core/stored_state.hpp"
 #include "epcontact/core/law_setup.hpp"
 #include "epcontact/core/material.hpp"
 #include "epcontact/core/response.hpp"
@@ -208,17 +209,19 @@ struct FemTable {
 
     // All finite, all ≥ 0, the recovery no larger than the maximum overlap, and a force needs an overlap
     // (& rather than &&: branch-free for the batch's validation pass).
-    static bool state_valid(const Parameters&, double, const State& s) noexcept {
-        const bool finite = std::isfinite(s[0]) & std::isfinite(s[1]) & std::isfinite(s[2]);
-        return finite & (s[0] >= 0.0) & (s[1] >= 0.0) & (s[2] >= 0.0) & (s[2] <= s[0]) &
-               !((s[1] > 0.0) & (s[0] == 0.0));
+    // Bounded as stored_state.hpp says: δ_m <= R*, F_m below the stored-coefficient bound (the table's curve is not
+    // proven below Hertz everywhere, so the Hertz bound of the closed-form laws is not used here).
+    static bool state_valid(const Parameters&, double radius, const State& s) noexcept {
+        const bool finite = stored_overlap_valid(s[0], radius) & stored_coefficient_valid(s[1]) & std::isfinite(s[2]);
+        return finite & (s[2] >= 0.0) & (s[2] <= s[0]) & !((s[1] > 0.0) & (s[0] == 0.0));
     }
     static void check_state(const Parameters& p, double radius, const State& s) {
         if (!state_valid(p, radius, s))
             fail(Status::invalid_state, std::string("fem_table state (") + slot_names[0] + " = " + format_value(s[0]) +
                                             ", " + slot_names[1] + " = " + format_value(s[1]) + ", " + slot_names[2] +
-                                            " = " + format_value(s[2]) + "): all finite and >= 0, " + slot_names[2] +
-                                            " <= " + slot_names[0] + ", and a force needs an overlap");
+                                            " = " + format_value(s[2]) + "): all finite and >= 0, " + slot_names[0] + " <= effective_radius = " +
+                                            format_value(radius) + " m, " + slot_names[1] + " <= 1e200, " +
+                                            slot_names[2] + " <= " + slot_names[0] + ", and a force needs an overlap");
     }
 
     static NormalResponse update(const Parameters& p, double radius, double overlap, State& s) {

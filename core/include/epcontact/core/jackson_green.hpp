@@ -53,7 +53,7 @@
 #include "epcontact/core/hertz.hpp"
 #include "epcontact/core/law_parameters.hpp"
 #include "epcontact/core/law_setup.hpp"
-#include "epcontact/core/max_overlap_state.hpp"
+#include "epcontact/core/stored_state.hpp"
 #include "epcontact/core/material.hpp"
 #include "epcontact/core/response.hpp"
 #include "epcontact/core/unloading_curve.hpp"
@@ -134,9 +134,11 @@ struct JacksonGreen {
         return p;
     }
 
-    static bool state_valid(const Parameters&, double, const State& s) noexcept { return max_overlap_valid(s[max_overlap]); }
+    static bool state_valid(const Parameters&, double radius, const State& s) noexcept {
+        return max_overlap_valid(s[max_overlap], radius);
+    }
     static void check_state(const Parameters& p, double radius, const State& s) {
-        if (!state_valid(p, radius, s)) fail_max_overlap_state(name, s[max_overlap]);
+        if (!state_valid(p, radius, s)) fail_max_overlap_state(name, s[max_overlap], radius);
     }
 
     // The virgin loading curve at δ > 0.

@@ -33,7 +33,7 @@
 #include "epcontact/core/hertz.hpp"
 #include "epcontact/core/law_parameters.hpp"
 #include "epcontact/core/law_setup.hpp"
-#include "epcontact/core/max_overlap_state.hpp"
+#include "epcontact/core/stored_state.hpp"
 #include "epcontact/core/material.hpp"
 #include "epcontact/core/response.hpp"
 #include "epcontact/core/unloading_curve.hpp"
@@ -87,9 +87,11 @@ struct KogutEtsion {
         return p;
     }
 
-    static bool state_valid(const Parameters&, double, const State& s) noexcept { return max_overlap_valid(s[max_overlap]); }
+    static bool state_valid(const Parameters&, double radius, const State& s) noexcept {
+        return max_overlap_valid(s[max_overlap], radius);
+    }
     static void check_state(const Parameters& p, double radius, const State& s) {
-        if (!state_valid(p, radius, s)) fail_max_overlap_state(name, s[max_overlap]);
+        if (!state_valid(p, radius, s)) fail_max_overlap_state(name, s[max_overlap], radius);
     }
 
     // The joined fit F/F_c at x > 0.

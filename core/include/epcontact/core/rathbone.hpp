@@ -42,6 +42,7 @@
 #include "epcontact/core/law_setup.hpp"
 #include "epcontact/core/material.hpp"
 #include "epcontact/core/response.hpp"
+#include "epcontact/core/stored_state.hpp"
 #include "epcontact/core/yielding_body.hpp"
 #include "rathbone_calibration.hpp"
 
@@ -143,16 +144,24 @@ struct Rathbone {
 
     // All finite and >= 0, and a force needs an overlap (& rather than &&: the batch's validation pass stays
     // branch-free).
-    static bool state_valid(const Parameters&, double, const State& s) noexcept {
-        const bool finite = std::isfinite(s[0]) & std::isfinite(s[1]) & std::isfinite(s[2]);
-        return finite & (s[0] >= 0.0) & (s[1] >= 0.0) & (s[2] >= 0.0) & !((s[2] == 0.0) & (s[1] > 0.0) & (s[0] == 0.0));
+    // Bounded as stored_state.hpp says: overlaps <= R*; in virgin mode F_m <= the Hertz force at δ_m (the rational
+    // loading curve lies below Hertz); in unloading mode A and B below the stored-coefficient bound.
+    static bool state_valid(const Parameters& p, double radius, const State& s) noexcept {
+        const bool unloading = s[2] > 0.0;
+        const bool virgin_valid =
+            stored_force_valid(s[1], p.pair.effective_modulus, radius, s[0]) & (s[2] == 0.0);
+        const bool unloading_valid = stored_coefficient_valid(s[1]) & stored_coefficient_valid(s[2]);
+        return stored_overlap_valid(s[0], radius) & (unloading ? unloading_valid : virgin_valid) &
+               !((s[2] == 0.0) & (s[1] > 0.0) & (s[0] == 0.0));
     }
     static void check_state(const Parameters& p, double radius, const State& s) {
         if (!state_valid(p, radius, s))
             fail(Status::invalid_state, std::string("rathbone state (") + slot_names[0] + " = " + format_value(s[0]) +
                                             ", " + slot_names[1] + " = " + format_value(s[1]) + ", " + slot_names[2] +
                                             " = " + format_value(s[2]) +
-                                            "): all finite and >= 0, and a force needs an overlap");
+                                            "): all finite and >= 0, slot 0 <= effective_radius = " + format_value(radius) +
+                                            " m, a maximum force <= the Hertz force at the maximum overlap, "
+                                            "coefficients <= 1e200, and a force needs an overlap");
     }
 
     // Evaluates the virgin and the unloading curve for every contact and selects (the mode rule of the header

@@ -14,6 +14,7 @@
 #include "epcontact/core/hertz.hpp"
 #include "epcontact/core/law_setup.hpp"
 #include "epcontact/core/response.hpp"
+#include "epcontact/core/stored_state.hpp"
 
 namespace epcontact {
 
@@ -61,15 +62,19 @@ struct Thornton {
     // validation pass).
     static bool state_valid(const Parameters& p, double effective_radius, const State& s) noexcept {
         const double dmax = s[max_overlap], fmax = s[max_force];
-        const bool finite = std::isfinite(dmax) & (dmax >= 0.0) & std::isfinite(fmax) & (fmax >= 0.0);
-        return finite & !((fmax > 0.0) & (dmax == 0.0)) & !((dmax > p.yield_ratio * effective_radius) & !(fmax > 0.0));
+        const bool bounded = stored_overlap_valid(dmax, effective_radius) &
+                             stored_force_valid(fmax, p.pair.effective_modulus, effective_radius, dmax);
+        return bounded & !((fmax > 0.0) & (dmax == 0.0)) & !((dmax > p.yield_ratio * effective_radius) & !(fmax > 0.0));
     }
     static void check_state(const Parameters& p, double effective_radius, const State& s) {
         const double dmax = s[max_overlap], fmax = s[max_force];
         if (!state_valid(p, effective_radius, s))
             fail(Status::invalid_state, "thornton state (max_overlap_m = " + format_value(dmax) +
                                             ", max_force_N = " + format_value(fmax) +
-                                            "): both must be finite and >= 0, and a yielded maximum needs a force");
+                                            "): both must be finite and >= 0, max_overlap_m <= effective_radius = " +
+                                            format_value(effective_radius) +
+                                            " m, max_force_N <= the Hertz force at max_overlap_m, and a yielded "
+                                            "maximum needs a force");
     }
 
     static NormalResponse update(const Parameters& p, double effective_radius, double overlap, State& s) {

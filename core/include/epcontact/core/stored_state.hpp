@@ -1,0 +1,49 @@
+// What a stored normal-law state may hold (issue 10, K9): no more than an update can produce, so that a forged or
+// corrupted state (a checkpoint, a host's history array, epc_contact_set_state) is refused with invalid_state
+// instead of overflowing an unloading curve to Inf (e.g. Thornton with F_max = 1e300 N at δ_max = 1e-4 m).
+//  - overlaps: updates accept overlaps up to the law range, 1 × R* (epc_law_scales), so a stored overlap is ≤ R*;
+//  - forces: an elastic–plastic contact carries at most the elastic (Hertz) force of the same overlap, so a stored
+//    maximum force is ≤ the Hertz force at the stored maximum overlap (slack 1e-9 for the laws' own rounding);
+//  - derived coefficients (N/m, N/m^1.5): below 1e200; the magnitude bounds of the inputs (docs/bad_input.md) keep
+//    what an update stores below about 1e113.
+// Written with & so that the batch's validation pass stays branch-free. Also the one-slot history shared by the
+// laws that remember only their maximum overlap (jackson_green, brake, kogut_etsion, walton_braun, luding).
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "epcontact/core/error.hpp"
+#include "epcontact/core/hertz.hpp"
+
+namespace epcontact {
+
+constexpr double max_stored_coefficient = 1e200;
+
+inline bool stored_overlap_valid(double overlap, double effective_radius) noexcept {
+    return std::isfinite(overlap) & (overlap >= 0.0) & (overlap <= effective_radius);
+}
+
+// A maximum force no larger than the Hertz force at the maximum overlap (which stored_overlap_valid keeps finite).
+inline bool stored_force_valid(double force, double effective_modulus, double effective_radius,
+                               double overlap) noexcept {
+    const double elastic = hertz_force(effective_modulus, effective_radius, overlap);
+    return std::isfinite(force) & (force >= 0.0) & (force <= elastic * (1.0 + 1e-9));
+}
+
+inline bool stored_coefficient_valid(double value) noexcept {
+    return (value >= 0.0) & (value <= max_stored_coefficient);  // false for NaN
+}
+
+inline bool max_overlap_valid(double max_overlap, double effective_radius) noexcept {
+    return stored_overlap_valid(max_overlap, effective_radius);
+}
+
+[[noreturn, gnu::cold, gnu::noinline]] inline void fail_max_overlap_state(const char* law, double max_overlap,
+                                                                           double effective_radius) {
+    fail(Status::invalid_state, std::string(law) + " state max_overlap_m = " + format_value(max_overlap) +
+                                    ": must be finite, >= 0 and <= effective_radius = " +
+                                    format_value(effective_radius) + " m (the law's overlap range)");
+}
+
+}  // namespace epcontact
