@@ -45,7 +45,7 @@ struct TangentialSpring {
             force -= 8.0 * e.effective_shear_modulus * a * slip;
             // stableNorm: the squares of tiny (or huge) forces would underflow (overflow) and skip the Coulomb cap.
             const double limit = e.friction_coefficient * normal_force, magnitude = force.stableNorm();
-            if (magnitude > limit) force *= limit / magnitude;
+            if (magnitude > limit) force = (force / magnitude) * limit;  // unit vector first: see rolling.hpp (k11)
         }
         s[offset] = force.x();
         s[offset + 1] = force.y();
