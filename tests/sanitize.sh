@@ -29,8 +29,11 @@ run_asan() {
   local t0; t0=$(date +%s)
   # Benchmarks and the LAMMPS example are left out of this build: timings mean nothing under ASan, and their
   # ctests are excluded below anyway (bench, lammps), so building them would only cost CI time.
+  # -O1, as the sanitizers' documentation advises: full speed is not the point here, and at -O3 the instrumented
+  # template-heavy kernels (every law × every effect combination) took 13 of this step's 16 minutes to compile.
   cmake -S . -B "$sanitize_build" -DCMAKE_BUILD_TYPE=Release -DEPC_SANITIZE=ON -DEPC_BUILD_BENCH=OFF \
-    -DEPC_SKIP_EXAMPLE_DIRS=lammps >/dev/null
+    -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DCMAKE_C_FLAGS_RELEASE="-O1 -DNDEBUG" \
+    -DCMAKE_Fortran_FLAGS_RELEASE="-O1" -DEPC_SKIP_EXAMPLE_DIRS=lammps >/dev/null
   cmake --build "$sanitize_build" -j"$jobs"
   # detect_leaks: LeakSanitizer too; the stress suites run at full size (a few seconds under ASan).
   # No strict_string_checks: libgfortran hands strndup() Fortran strings that carry their length and no NUL,
