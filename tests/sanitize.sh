@@ -29,8 +29,8 @@ run_asan() {
   local t0; t0=$(date +%s)
   # Benchmarks and the LAMMPS example are left out of this build: timings mean nothing under ASan, and their
   # ctests are excluded below anyway (bench, lammps), so building them would only cost CI time.
-  # -O1, as the sanitizers' documentation advises: full speed is not the point here, and at -O3 the instrumented
-  # template-heavy kernels (every law × every effect combination) took 13 of this step's 16 minutes to compile.
+  # -O1, as the sanitizers' documentation advises: full speed is not the point here. The instrumented build of the
+  # template-heavy kernels (every law × every effect combination) dominates this step: 16 min at -O3, 14.6 at -O1.
   cmake -S . -B "$sanitize_build" -DCMAKE_BUILD_TYPE=Release -DEPC_SANITIZE=ON -DEPC_BUILD_BENCH=OFF \
     -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DCMAKE_C_FLAGS_RELEASE="-O1 -DNDEBUG" \
     -DCMAKE_Fortran_FLAGS_RELEASE="-O1" -DEPC_SKIP_EXAMPLE_DIRS=lammps >/dev/null
