@@ -181,8 +181,9 @@ TEST(FemTableAgainstFem, ReproducesTheFitCasesItIsBuiltFrom) {
     }
 }
 
-TEST(FemTableAgainstFem, HeldOutCaseE200Nu030) {
-    const Errors e = compare("r200_nu30.csv", "holdout");
+// The limits of a held-out case (not in the table): the same for both cases.
+static void expect_held_out_case_within_limits(const char* file) {
+    const Errors e = compare(file, "holdout");
     EXPECT_LE(e.loading_rms, 0.012);
     EXPECT_LE(e.loading_max, 0.035);
     EXPECT_LE(e.residual, 0.02);
@@ -193,17 +194,9 @@ TEST(FemTableAgainstFem, HeldOutCaseE200Nu030) {
     EXPECT_GE(e.residuals, 3);
 }
 
-TEST(FemTableAgainstFem, HeldOutCaseE300Nu025) {
-    const Errors e = compare("r300_nu25.csv", "holdout");
-    EXPECT_LE(e.loading_rms, 0.012);
-    EXPECT_LE(e.loading_max, 0.035);
-    EXPECT_LE(e.residual, 0.02);
-    EXPECT_LE(e.unloading_shape, 0.02);
-    EXPECT_LE(e.reloading_shape, 0.02);
-    EXPECT_LE(e.unloading, 0.035);
-    EXPECT_LE(e.reloading, 0.035);
-    EXPECT_GE(e.residuals, 3);
-}
+TEST(FemTableAgainstFem, HeldOutCaseE200Nu030) { expect_held_out_case_within_limits("r200_nu30.csv"); }
+
+TEST(FemTableAgainstFem, HeldOutCaseE300Nu025) { expect_held_out_case_within_limits("r300_nu25.csv"); }
 
 TEST(FemTable, IsHertzBelowYieldAndC1There) {
     for (const lawref::Pair& pair : {lawref::steel_on_flat(), lawref::identical({70e9, 0.33, 0.3e9})}) {
