@@ -43,4 +43,9 @@ inline double yield_overlap_per_radius(double effective_modulus, double yield_pr
     return ratio * ratio;
 }
 
+// F_y / R*² = (4/3) E* (δ_y/R*)^{3/2}: the Hertz force at δ_y (Eq. 2), per R*², from yield_overlap_per_radius.
+inline double yield_force_per_radius_squared(double effective_modulus, double yield_ratio) {
+    return (4.0 / 3.0) * effective_modulus * yield_ratio * std::sqrt(yield_ratio);
+}
+
 }  // namespace epcontact

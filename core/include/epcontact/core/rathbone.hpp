@@ -86,7 +86,7 @@ struct Rathbone {
         Parameters p{};
         p.pair = pair_properties(setup, yields);
         p.yield_ratio = yield_overlap_per_radius(p.pair.effective_modulus, p.pair.yield_pressure);
-        p.yield_force_factor = (4.0 / 3.0) * p.pair.effective_modulus * p.yield_ratio * std::sqrt(p.yield_ratio);
+        p.yield_force_factor = yield_force_per_radius_squared(p.pair.effective_modulus, p.yield_ratio);
         p.root_yield_ratio = std::sqrt(p.yield_ratio);
         p.yield_stiffness_factor = p.yield_force_factor / p.yield_ratio;
         const YieldingBody body = yielding_body(setup);
