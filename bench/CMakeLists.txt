@@ -13,12 +13,15 @@ add_library(epc_bench_support STATIC
   effect_inputs.cpp
   batch_driver.cpp
   bandwidth_bound.cpp
+  divider_floor.cpp
   fixtures.cpp
   bench_common.cpp
   options.cpp
 )
 target_link_libraries(epc_bench_support PUBLIC epcontact benchmark::benchmark)
 target_compile_options(epc_bench_support PRIVATE -Wall -Wextra)
+# The divider floor is compiled as the library's kernels are (EPC_KERNEL_OPTIONS: no errno branch around sqrt).
+set_source_files_properties(divider_floor.cpp PROPERTIES COMPILE_OPTIONS "${EPC_KERNEL_OPTIONS}")
 
 foreach(_bench laws effects)
   add_executable(epc_bench_${_bench} bench_${_bench}.cpp)

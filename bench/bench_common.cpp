@@ -57,6 +57,20 @@ void time_bound(benchmark::State& st, Traffic traffic, std::int64_t contacts) {
     st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations() * contacts * traffic.bytes_per_contact()));
 }
 
+void time_floor(benchmark::State& st, DividerWork work, Traffic traffic, std::int64_t contacts) {
+    const OverlapHistory& history = history_for(contacts);
+    DividerFloor pass(work, traffic, contacts, history.radius());
+    const std::int64_t window = history.window_steps();
+    std::int64_t t = 0;
+    for (auto _ : st) {
+        pass.step(history.window(t));
+        if (++t == window) t = 0;
+    }
+    set_counters(st, contacts, traffic, BranchMix{});
+    st.counters["square_roots"] = work.square_roots;
+    st.counters["divisions"] = work.divisions;
+}
+
 void register_error(const std::string& name, const std::string& message) {
     benchmark::RegisterBenchmark(name.c_str(), [message](benchmark::State& st) {
         st.SkipWithError(message.c_str());

@@ -1,4 +1,4 @@
-// Pieces both benchmark binaries use: the timed batched pass, the timed bandwidth pass, and the counters every
+// Pieces both benchmark binaries use: the timed batched pass, the timed bandwidth and divider-floor passes, and the counters every
 // entry of the JSON output carries (the report script reads them).
 #pragma once
 
@@ -9,6 +9,7 @@
 
 #include "bandwidth_bound.hpp"
 #include "batch_driver.hpp"
+#include "divider_floor.hpp"
 #include "epcontact/epcontact.h"
 
 namespace epc_bench {
@@ -25,6 +26,10 @@ void time_batch(benchmark::State& st, const std::string& key, const epc_law* law
 
 // Times the bandwidth pass of `traffic` over the same stored window.
 void time_bound(benchmark::State& st, Traffic traffic, std::int64_t contacts);
+
+// Times the divider-floor pass of `work` on `traffic` over the same stored window (counters as time_bound's, plus
+// square_roots and divisions).
+void time_floor(benchmark::State& st, DividerWork work, Traffic traffic, std::int64_t contacts);
 
 // Registers a benchmark that only reports why it cannot run (a law the library refused, say).
 void register_error(const std::string& name, const std::string& message);

@@ -1,13 +1,16 @@
 // Issue 9, cost side: every law of the catalogue, batched (epc_batch_update, SoA state) and per contact
 // (epc_contact_update on one handle per contact), in double, on the overlap histories of history.hpp, for several
 // contact counts; plus the bandwidth bound of each law's traffic (bandwidth_bound.hpp). Names:
-//   batch/<law>/<contacts>   handle/<law>/<contacts>   bound/<traffic>/<contacts>
+//   batch/<law>/<contacts>   handle/<law>/<contacts>   bound/<traffic>/<contacts>   floor/<law>/<contacts>
+// (floor: the divider floor of divider_floor.hpp, for the laws whose irreducible square roots and divisions are
+// counted there.)
 // The report script (accuracy_vs_cost.py) turns the JSON output into ns per contact, ratios to Hertz and
 // fractions of the bound. Only the force is asked for (no stiffness, contact radius or branch): what every DEM needs.
 #include <benchmark/benchmark.h>
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -111,6 +114,10 @@ int main(int argc, char** argv) {
                 time_handles(st, entry.name, raw, n);
             })->Unit(benchmark::kMicrosecond);
             bounds.emplace("bound/" + traffic.label() + "/" + std::to_string(n), traffic);
+            if (const std::optional<DividerWork> work = divider_work_of(entry.name))
+                benchmark::RegisterBenchmark(("floor/" + suffix).c_str(), [=](benchmark::State& st) {
+                    time_floor(st, *work, traffic, n);
+                })->Unit(benchmark::kMicrosecond);
         }
         laws.push_back(std::move(law));
     }

@@ -198,6 +198,7 @@ def markdown(laws, accuracy, cases, problems, laws_cost, effects_cost, settings,
 
     if measurements:
         lines += _size_table(measurements, laws)
+        lines += _floor_table(measurements, size)
         lines += _mix_table(measurements, laws, size)
     if effects_cost:
         lines += _effects_table(*effects_cost, settings)
@@ -238,6 +239,36 @@ def _size_table(measurements, laws):
         if r:
             handle_batch.append(f"{n:,} contacts: {min(r):.2f}–{max(r):.2f}")
     out += ["", "Handle / batch time ratio over the laws: " + "; ".join(handle_batch) + ".", ""]
+    return out
+
+
+def _floor_table(measurements, size, target=1.3):
+    """Issue 3's cost target (rathbone batched ≤ 1.3 × Hertz batched) next to the divider floors (divider_floor.hpp):
+    the time of the square roots and divisions each law's closed form cannot do without, on its own traffic."""
+    floors = {law: m for (k, law, n), m in measurements.items() if k == "floor" and n == size and m.samples}
+    hb, rb = measurements.get(("batch", "hertz", size)), measurements.get(("batch", "rathbone", size))
+    hf, rf = floors.get("hertz"), floors.get("rathbone")
+    if not (hb and rb and hf and rf and hb.samples and rb.samples):
+        return []
+
+    def cell(a, b):
+        r, low, high = cost_mod.ratio(a.samples, b.samples)
+        return f"{r:.2f} [{low:.2f}, {high:.2f}]" if not math.isnan(low) else f"{r:.2f}"
+
+    out = [f"## Divider floor: what the cost target of issue 3 can reach ({size:,} contacts)", "",
+           "| law | square roots + divisions | floor ns/contact | kernel ns/contact | kernel / floor |",
+           "|---|---|---|---|---|"]
+    for law, f in sorted(floors.items()):
+        k = measurements.get(("batch", law, size))
+        c = f.counters
+        out.append(f"| {law} | {int(c.get('square_roots', 0))} + {int(c.get('divisions', 0))} | {f.median:.2f} | "
+                   f"{k.median:.2f} | {cell(k, f)} |" if k and k.samples else f"| {law} | | {f.median:.2f} | — | — |")
+    out += ["", f"- Target: rathbone batch ≤ {target} × Hertz batch. Measured: rathbone batch / Hertz batch = "
+            f"{cell(rb, hb)}.",
+            f"- rathbone's floor alone / Hertz batch = {cell(rf, hb)}; the floors' ratio rathbone / Hertz = "
+            f"{cell(rf, hf)}. The floor is scalar, branch-free and unvalidated: no scalar kernel of this closed form "
+            "(validated or not) is faster, so the target is below what the law's formulas allow whenever the first "
+            f"of these ratios exceeds {target}.", ""]
     return out
 
 
