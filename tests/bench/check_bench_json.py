@@ -6,7 +6,8 @@
 laws:    batch/<law>/N and handle/<law>/N for every law of the library's catalogue (read here through ctypes, not
          through the binary), state_bytes = 8 x the catalogue's state size, branch fractions in [0, 1] summing to 1,
          every yielding law's history mixing separated, plastic, unloading and re-loading steps (the benchmark's
-         purpose), Hertz never plastic nor unloading, and a bound/ entry for every traffic used.
+         purpose), Hertz never plastic nor unloading, a bound/ entry for every traffic used, and the divider
+         floors of Hertz and rathbone with their counts.
 effects: every variant, with the state bytes the C header documents for each effect (tangential spring: 3 force
          components + previous contact radius; EPSD rolling: 3 torque components; damping and constant-torque rolling:
          none), and no failed entry.
@@ -67,6 +68,15 @@ def check_laws(entries, catalogue):
                        f"{name}: history does not mix branches: {[b[k] for k in ('f_sep', 'f_pla', 'f_unl', 'f_rel')]}")
             bound = f"bound/r2_s{state_size}_w1/{CONTACTS}"
             expect(bound in entries and not entries[bound].get("error_occurred"), f"{name}: no {bound}")
+    # The divider floors of issue 3's cost target: Hertz's one square root; rathbone's two and one division
+    # (bench/divider_floor.cpp argues the counts), each on its law's own traffic.
+    for law, roots, divisions, slots in (("hertz", 1, 0, 0), ("rathbone", 2, 1, 3)):
+        name = f"floor/{law}/{CONTACTS}"
+        b = entries.get(name)
+        expect(b is not None and not b.get("error_occurred"), f"{name}: missing or failed")
+        if b is not None:
+            expect((b.get("square_roots"), b.get("divisions"), b.get("state_bytes")) == (roots, divisions, 8 * slots),
+                   f"{name}: counters {b.get('square_roots')}, {b.get('divisions')}, {b.get('state_bytes')}")
 
 
 def check_effects(entries, catalogue):

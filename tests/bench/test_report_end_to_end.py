@@ -28,6 +28,7 @@ def test_report_names_every_law_and_path(tmp_path):
         assert f"| {law} | batch |" in text and f"| {law} | handle |" in text
     assert "Cost of the effects" in text and "thornton_with_unused_arrays" in text
     assert "Which law is cheapest for a given tolerance" in text
+    assert "Divider floor" in text and "| rathbone | 2 + 1 |" in text and "| hertz | 1 + 0 |" in text
     has_csv = os.path.isdir(fem_dir) and any(n.endswith(".csv") for n in os.listdir(fem_dir))
     assert ("no FEM data" in text) != has_csv
 
