@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Memory and undefined-behaviour checks (issue 10), about 6 minutes on 2 cores:
+# Memory and undefined-behaviour checks (issue 10), about 10 minutes on 2 cores:
 #   asan      the whole test suite built with EPC_SANITIZE=ON (AddressSanitizer + UndefinedBehaviorSanitizer,
 #             -fno-sanitize-recover=all) in its own build directory, run by ctest, less the labels that cannot run
 #             under ASan (python: the extension would load into an uninstrumented interpreter; fem, peer, lammps:
@@ -30,7 +30,8 @@ run_asan() {
   # Benchmarks and the LAMMPS example are left out of this build: timings mean nothing under ASan, and their
   # ctests are excluded below anyway (bench, lammps), so building them would only cost CI time.
   # -O1, as the sanitizers' documentation advises: full speed is not the point here. The instrumented build of the
-  # template-heavy kernels (every law × every effect combination) dominates this step: 16 min at -O3, 14.6 at -O1.
+  # template-heavy kernels (every law × every effect combination) dominated this step (16 min at -O3, 14.6 at -O1)
+  # until EPC_SANITIZE stopped flattening them (EPC_NO_FLATTEN, batch.hpp): step 877 s -> 447 s, build about 4 min.
   cmake -S . -B "$sanitize_build" -DCMAKE_BUILD_TYPE=Release -DEPC_SANITIZE=ON -DEPC_BUILD_BENCH=OFF \
     -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DCMAKE_C_FLAGS_RELEASE="-O1 -DNDEBUG" \
     -DCMAKE_Fortran_FLAGS_RELEASE="-O1" -DEPC_SKIP_EXAMPLE_DIRS=lammps >/dev/null

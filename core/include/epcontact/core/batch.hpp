@@ -179,9 +179,17 @@ void validate_batch(const AnyLaw& law, const Parameters& p, const BatchView& b) 
 }
 
 // flatten: the law's update is inlined into the loop, so outputs the caller did not ask for are not stored through
-// a call boundary and the per-contact call overhead disappears.
+// a call boundary and the per-contact call overhead disappears. Sanitizer and fuzzing builds define EPC_NO_FLATTEN
+// and leave inlining to the compiler: flattening every law × effect kernel under instrumentation made batch.cpp
+// alone 518 s of GCC's ASan build at -O1 (83 s without). Inlining changes what is fast, not what is computed; the
+// flattened release build runs the same suite, and valgrind's memcheck runs its C ABI tests.
+#if defined(EPC_NO_FLATTEN)
+#define EPC_FLATTEN
+#else
+#define EPC_FLATTEN [[gnu::flatten]]
+#endif
 template <class C, class Parameters>
-[[gnu::flatten]] void run_batch(const Parameters& p, const EffectParameters& e, const BatchView& b) noexcept {
+EPC_FLATTEN void run_batch(const Parameters& p, const EffectParameters& e, const BatchView& b) noexcept {
     typename C::State s{};
     for (std::int64_t i = 0; i < b.count; ++i) {
         load_state<C>(b, i, s);
