@@ -43,15 +43,26 @@ void time_batch(benchmark::State& st, const std::string& key, const epc_law* law
     set_counters(st, contacts, traffic_of(driver.state_size(), driver.effects()), warm.mix);
 }
 
-void time_bound(benchmark::State& st, Traffic traffic, std::int64_t contacts) {
-    const OverlapHistory& history = history_for(contacts);
-    BandwidthPass pass(traffic, contacts, history.radius());
+namespace {
+
+// Steps a reference pass (bandwidth or divider floor: stateless apart from its own arrays, so no restore) through
+// the stored window, round and round, one step per benchmark iteration.
+template <class Pass>
+void step_through_window(benchmark::State& st, const OverlapHistory& history, Pass& pass) {
     const std::int64_t window = history.window_steps();
     std::int64_t t = 0;
     for (auto _ : st) {
         pass.step(history.window(t));
         if (++t == window) t = 0;
     }
+}
+
+}  // namespace
+
+void time_bound(benchmark::State& st, Traffic traffic, std::int64_t contacts) {
+    const OverlapHistory& history = history_for(contacts);
+    BandwidthPass pass(traffic, contacts, history.radius());
+    step_through_window(st, history, pass);
     set_counters(st, contacts, traffic, BranchMix{});
     st.counters["bytes_per_contact"] = traffic.bytes_per_contact();
     st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations() * contacts * traffic.bytes_per_contact()));
@@ -60,12 +71,7 @@ void time_bound(benchmark::State& st, Traffic traffic, std::int64_t contacts) {
 void time_floor(benchmark::State& st, DividerWork work, Traffic traffic, std::int64_t contacts) {
     const OverlapHistory& history = history_for(contacts);
     DividerFloor pass(work, traffic, contacts, history.radius());
-    const std::int64_t window = history.window_steps();
-    std::int64_t t = 0;
-    for (auto _ : st) {
-        pass.step(history.window(t));
-        if (++t == window) t = 0;
-    }
+    step_through_window(st, history, pass);
     set_counters(st, contacts, traffic, BranchMix{});
     st.counters["square_roots"] = work.square_roots;
     st.counters["divisions"] = work.divisions;
