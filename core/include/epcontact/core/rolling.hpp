@@ -33,8 +33,7 @@ struct RollingResistance {
             (void)normal;
             const double magnitude = roll.stableNorm();
             // No torque without a compressive normal force (a pulling dashpot gives no rolling resistance).
-            // Direction first, then the limit: limit/magnitude can underflow into the subnormals and lose digits.
-            return magnitude > 0.0 && normal_force > 0.0 ? Vec3(-(roll / magnitude) * limit) : Vec3::Zero();
+            return magnitude > 0.0 && normal_force > 0.0 ? Vec3(-rescaled(roll, magnitude, limit)) : Vec3::Zero();
         } else {
             Vec3 torque(s[offset], s[offset + 1], s[offset + 2]);
             if (normal_force <= 0.0) {
@@ -45,9 +44,7 @@ struct RollingResistance {
                 const double stiffness = 2.25 * normal.stiffness * e.rolling_friction * e.rolling_friction * radius * radius;
                 torque -= stiffness * roll;
                 const double magnitude = torque.stableNorm();
-                // Unit vector first: limit/magnitude underflows into the subnormals (and loses digits) for a stored
-                // torque near the state bound 1e300 (fuzz k11).
-                if (magnitude > limit) torque = (torque / magnitude) * limit;
+                if (magnitude > limit) torque = rescaled(torque, magnitude, limit);
             }
             s[offset] = torque.x();
             s[offset + 1] = torque.y();

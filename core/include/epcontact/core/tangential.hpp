@@ -23,13 +23,12 @@ struct TangentialSpring {
                                                            "tangential_force_z_N", "previous_contact_radius_m"};
     static constexpr std::array<int, 4> swap_signs{-1, -1, -1, +1};
 
-    // Rotates a stored vector into the plane normal to n, keeping its magnitude. Unit vector first, then the
-    // magnitude: the ratio old_norm/new_norm overflows to Inf (and Inf·0 = NaN) for a large stored vector almost
-    // along n, e.g. a stored rolling torque (5e-18, 0, 1e300) N m with n = z (fuzz k12).
+    // Rotates a stored vector into the plane normal to n, keeping its magnitude (rescaled: a stored rolling torque
+    // (5e-18, 0, 1e300) N m with n = z has a projection 2e317 times smaller, fuzz k12).
     static Vec3 into_tangent_plane(const Vec3& stored, const Vec3& n) {
         const Vec3 projected = stored - stored.dot(n) * n;
         const double old_norm = stored.stableNorm(), new_norm = projected.stableNorm();
-        return new_norm > 0.0 ? Vec3((projected / new_norm) * old_norm) : Vec3::Zero();
+        return new_norm > 0.0 ? rescaled(projected, new_norm, old_norm) : Vec3::Zero();
     }
 
     template <class State>
@@ -47,7 +46,7 @@ struct TangentialSpring {
             force -= 8.0 * e.effective_shear_modulus * a * slip;
             // stableNorm: the squares of tiny (or huge) forces would underflow (overflow) and skip the Coulomb cap.
             const double limit = e.friction_coefficient * normal_force, magnitude = force.stableNorm();
-            if (magnitude > limit) force = (force / magnitude) * limit;  // unit vector first: see rolling.hpp (k11)
+            if (magnitude > limit) force = rescaled(force, magnitude, limit);
         }
         s[offset] = force.x();
         s[offset + 1] = force.y();
