@@ -212,9 +212,10 @@ void check_ok_outputs(const Outputs& o, const epc_law_config& c, double radius) 
     if (c.effects & EPC_EFFECT_TANGENTIAL)
         FUZZ_CHECK(ft <= c.friction_coefficient * fn * (1 + 1e-9) + 1e-150, "|F_t| > μ F_n");
     if (c.effects & EPC_EFFECT_ROLLING) {
-        if (!(mr <= c.rolling_friction * radius * fn * (1 + 1e-9) + 1e-150))
-            std::fprintf(stderr, "|M_r| = %.17g, mu_r R* F_n = %.17g\n", mr, c.rolling_friction * radius * fn);
-        FUZZ_CHECK(mr <= c.rolling_friction * radius * fn * (1 + 1e-9) + 1e-150, "|M_r| > μ_r R* F_n");
+        const double rolling_limit = c.rolling_friction * radius * fn;
+        const bool capped = mr <= rolling_limit * (1 + 1e-9) + 1e-150;
+        if (!capped) std::fprintf(stderr, "|M_r| = %.17g, mu_r R* F_n = %.17g\n", mr, rolling_limit);
+        FUZZ_CHECK(capped, "|M_r| > μ_r R* F_n");
     }
 }
 
