@@ -23,9 +23,12 @@ Boundary conditions
 
 Overlap definition
 ------------------
-U is the displacement of the remote arc. The local (Hertzian) approach is delta = U - C*F, where
-C*F is the elastic compliance of the meshed body between the contact zone and the remote arc
-(Boussinesq far field). C = c_b(nu) / (E * L); c_b is calibrated from elastic runs (see README).
+Truncated region (hemisphere=False): U is the displacement of the remote arc. The Hertzian approach is
+measured from points far from the contact, which in a half-space would themselves move by the Boussinesq far
+field at distance L; the rigid grip holds them, so delta = U + C*F with C = c_b(nu) / (E * L), c_b calibrated
+from elastic runs (see README).
+Whole hemisphere (hemisphere=True): U is the displacement of the equatorial plane, i.e. the approach of the
+sphere's centre, and delta = U with no compliance.
 """
 import math
 
@@ -134,7 +137,7 @@ def build_mesh(R, ay, L, n=6, core_fac=0.8, blend=4, qfac=1.0):
     nodes = {}
     for i, (r, d) in pts.items():
         rr = off if i in axis_nodes else r
-        zs = R - math.sqrt(R * R - r * r)
+        zs = R - math.sqrt(max(R * R - r * r, 0.0))
         nodes[i] = (rr, zs + d)
     # check orientation (signed area of corner quad > 0)
     for kind, a, b, con in elems:
@@ -150,10 +153,19 @@ def build_mesh(R, ay, L, n=6, core_fac=0.8, blend=4, qfac=1.0):
 
 
 def deck(mat, path, L=0.5, n=6, core_fac=0.8, k_fac=100.0, nlgeom=False, incr=None,
-         blend=4, qfac=1.0, flat_extra=1.15, plastic=True, c0_fac=0.05):
-    """path: list of (U_target, n_incr) segments of the remote-arc displacement U (mm, >0 pressing).
+         blend=4, qfac=1.0, flat_extra=1.15, plastic=True, c0_fac=0.05, hemisphere=False):
+    """path: list of (U_target, n_incr) segments of the displacement U of the driven boundary (mm, >0 pressing).
+    hemisphere=True meshes the whole hemisphere: the driven boundary is the equatorial plane, which by the symmetry
+    of a sphere pressed between two flats stays plane and free of shear (u_z = -U, u_r free), so U is the approach
+    of the sphere's centre towards the flat -- the overlap a DEM code computes from two positions -- and L is
+    ignored. Otherwise the region within L of the apex is meshed and its remote arc gripped rigidly.
     Returns (inp_text, info)."""
     R, E, nu, sy = mat['R'], mat['E'], mat['nu'], mat['sy']
+    if hemisphere:
+        # build_mesh's outer ring has radius sqrt(2) L in (r, d); the hemisphere is the quarter disc r^2 + d^2 <= R^2
+        # of the (r, d) plane (d = depth below the surface, z = z_s(r) + d): its rim maps onto the plane z = R.
+        L = 1.0 / math.sqrt(2.0)
+        flat_extra = 1.05 * math.sqrt(2.0)
     M = build_mesh(R, mat['ay'], L * R, n=n, core_fac=core_fac, blend=blend, qfac=qfac)
     nodes = M['nodes']
     lines = ['*HEADING', 'epcontact sphere on rigid flat E=%g nu=%g sy=%g R=%g' % (E, nu, sy, R)]
@@ -223,7 +235,8 @@ def deck(mat, path, L=0.5, n=6, core_fac=0.8, k_fac=100.0, nlgeom=False, incr=No
     lines.append('*BOUNDARY')
     lines.append('NFLAT, 1, 2')
     lines.append('NAXIS, 1, 1')
-    lines.append('NTOP, 1, 1')
+    if not hemisphere:
+        lines.append('NTOP, 1, 1')
     # dummy first step (calculix.md: avoids initial-interference relaxation)
     def step(U, ninc, first=False):
         st = '*STEP, INC=2000' + (', NLGEOM' if nlgeom else '')
@@ -235,7 +248,7 @@ def deck(mat, path, L=0.5, n=6, core_fac=0.8, k_fac=100.0, nlgeom=False, incr=No
     lines += step(0.0, 1, first=True)
     for U, ninc in path:
         lines += step(U, ninc)
-    info = dict(n_elem=ne, n_flat=len(flat_elems), h0=M['h0'], L=L * R, q=M['q'], nring=M['nring'],
+    info = dict(hemisphere=hemisphere, n_elem=ne, n_flat=len(flat_elems), h0=M['h0'], L=L * R, q=M['q'], nring=M['nring'],
                 n_core=n, K=K, refnode=refnode, n_nodes=len(nodes))
     return '\n'.join(lines) + '\n', info
 

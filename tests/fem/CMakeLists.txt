@@ -1,6 +1,11 @@
-# One small real FEM case (CalculiX) in CI: the elastic range of the sphere-on-flat model against Hertz (1%).
-# The full calibration grid is not rerun here: `core/calibration/fem_grid.py` regenerates it (minutes per case).
+# One small real FEM case (CalculiX) in CI: the elastic range of the reference model (whole hemisphere, centre
+# approach, NLGEOM) against Hertz (0.5 %). The full grid is not rerun here: `core/calibration/fem_hemisphere.py`
+# regenerates it (many minutes per case).
 find_program(EPC_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME fem.elastic_hertz
   COMMAND ${EPC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_elastic.py --work-dir ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(fem.elastic_hertz PROPERTIES LABELS "fem" TIMEOUT 600)
+# The pure-Python reference of the fitted law (the kernel logic the C++ law implements) against theory: Hertz
+# below yield, C1 at yield, continuity along fine paths, elastic unloading, the identical-sphere mapping.
+add_test(NAME fem.reference_law COMMAND ${EPC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_reference.py)
+set_tests_properties(fem.reference_law PROPERTIES LABELS "fem" TIMEOUT 300)

@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""Small FEM check (CalculiX): elastic-perfectly plastic sphere (E/sigma_y = 1000, nu = 0.3) pressed on a
-rigid flat up to the yield overlap delta_y; the force must match Hertz within 1 % at every output point
-with 0.2 <= delta/delta_y <= 1 (the 0.1 delta_y point is printed but not judged: its contact radius spans
-only ~2 core elements).
+"""Small FEM check (CalculiX) of the reference model: an elastic-perfectly plastic sphere (E/sigma_y = 1000,
+nu = 0.3), the whole hemisphere with its equatorial plane driven (core/calibration/fem_hemisphere.py: production
+mesh, NLGEOM), pressed on a rigid flat up to the yield overlap delta_y. The force against the approach of the
+centre must match Hertz within 0.5 % at every output point with 0.2 <= delta/delta_y <= 1 (the 0.1 delta_y point
+is printed but not judged: its contact radius spans only ~2 core elements).
 
-    /usr/bin/python3 tests/fem/check_elastic.py [--work-dir DIR] [--tol 0.01]
+    /usr/bin/python3 tests/fem/check_elastic.py [--work-dir DIR] [--tol 0.005]
 
 Exit code 0 = pass, 1 = fail, 2 = ccx missing or crashed. Runs in ~10-20 s single-threaded.
 """
@@ -18,23 +19,21 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', '..', 'core', 'calibration'))
 import fem_deck  # noqa: E402
+import fem_hemisphere  # noqa: E402
 import fem_run   # noqa: E402
-
-# compliance of the meshed region (L = 0.5 R, default mesh), calibrated in core/calibration/fem_data/compliance.json
-C_B_NU30 = 0.2868
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--work-dir', default=None)
-    ap.add_argument('--tol', type=float, default=0.01)
+    ap.add_argument('--tol', type=float, default=0.005)
     a = ap.parse_args()
     if shutil.which('ccx') is None and not os.path.exists(fem_run.CCX):
         print('ccx not found'); return 2
     wd = a.work_dir or tempfile.mkdtemp(prefix='epc_fem_check_')
     E, nu, ratio = 200000.0, 0.3, 1000.0
     m = fem_deck.material(E, nu, E / ratio, 1.0)
-    txt, info = fem_deck.deck(m, [(m['dy'], 10)])
+    txt, info = fem_deck.deck(m, [(m['dy'], 10)], n=fem_hemisphere.MESH_N, nlgeom=True, hemisphere=True)
     wt, rc = fem_run.run(txt, wd, timeout=600)
     if rc != 0 or not fem_run.ccx_completed(wd):
         print('ccx failed, rc =', rc, 'see', wd); return 2
@@ -48,7 +47,7 @@ def main():
     for Ui, Fi in zip(U, F):
         if Ui <= 0:
             continue
-        d = Ui + C_B_NU30 * Fi / (E * 0.5)
+        d = Ui                          # the approach of the centre: no compliance enters
         r = Fi / (k * d ** 1.5)
         judged = d / m['dy'] >= 0.2 - 1e-9
         if judged:

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""Checks of the pure-Python reference of the fitted Rathbone-type law (no ccx needed):
-Hertz below yield (value and slope continuity at delta_y), continuity along fine DEM-like paths
-(turning points, re-yield), elastic unloading = Hertz, identical-sphere mapping, and the FEM errors
-recorded in core/calibration/rathbone_calibration.json (loading vs the sawtooth-free FEM trend <= 2 %,
-residual overlap <= 3 %, re-loading shape <= 2 %).
+"""Checks of the pure-Python reference of the fitted Rathbone-type law against theory (no ccx needed): Hertz
+below yield (value, and the Hertz slope 3/2 F_y/delta_y at delta_y), continuity along fine DEM-like paths
+(turning points, re-yield), elastic unloading from below yield retracing Hertz, and the identical-sphere
+mapping (two identical spheres at overlap 2 delta carry the force of one sphere on a flat at delta). The law's
+errors against FEM are checked by the C++ tests on held-out FEM cases, not here.
 
     /usr/bin/python3 tests/fem/check_reference.py        exit code 0 = pass, 1 = fail
 """
@@ -61,18 +61,7 @@ def main():
     F2 = ref.force_path(E, nu, sy, R, [2 * d for d in path], cal, geometry='identical')
     if max(abs(a - b) for a, b in zip(F1, F2)) > 1e-9 * max(F1):
         fails.append('identical-sphere mapping')
-    # recorded FEM errors
-    errs = cal.get('errors', [])
-    for e in errs:
-        if e['load_max_smooth'] > 0.02:
-            fails.append('%s loading vs smoothed FEM %.2f%%' % (e['tag'], 100 * e['load_max_smooth']))
-        for cy in e['cycles']:
-            if 'dres_rel_err' in cy and abs(cy['dres_rel_err']) > 0.03:
-                fails.append('%s residual %.2f%%' % (e['tag'], 100 * cy['dres_rel_err']))
-            if 'reload_shape_err' in cy and cy['reload_shape_err'] > 0.02:
-                fails.append('%s re-loading shape %.2f%%' % (e['tag'], 100 * cy['reload_shape_err']))
-    print('slope at yield / Hertz slope: %.6f; fine-path max |dF/dx|: %.1f F_y/delta_y; %d FEM cases checked'
-          % (sl / 1.5, worst, len(errs)))
+    print('slope at yield / Hertz slope: %.6f; fine-path max |dF/dx|: %.1f F_y/delta_y' % (sl / 1.5, worst))
     for f in fails:
         print('FAIL:', f)
     print('PASS' if not fails else 'FAIL')
