@@ -95,8 +95,13 @@ def res_est(m):
     return 1.045 * (1 - m ** -0.28) * (1 - m ** -0.69) if m > 1 else 0.0
 
 
-def n_load(U0, U1, inc):
-    return max(4, int(round(inc * math.log(U1 / U0) / math.log(2.0))))
+def load_segments(U0, U1, inc):
+    """Loading from U0 to U1 with `inc` increments per doubling, spaced geometrically: ccx divides a step into
+    equal increments, so the segment is cut into steps of at most a quarter doubling each."""
+    nd = math.log(U1 / U0) / math.log(2.0)
+    nsteps = max(1, int(math.ceil(4.0 * nd - 1e-9)))
+    per = max(2, int(round(inc * nd / nsteps)))
+    return [(U0 * (U1 / U0) ** ((k + 1) / nsteps), per) for k in range(nsteps)]
 
 
 def cyclic_path(dy, maxima, inc=INC_PER_DOUBLING):
@@ -107,7 +112,7 @@ def cyclic_path(dy, maxima, inc=INC_PER_DOUBLING):
     prev = dy
     for ci, mx in enumerate(maxima):
         Um = mx * dy
-        P.append((Um, n_load(prev, Um, inc)))
+        P += load_segments(prev, Um, inc)
         rho = res_est(mx) * Um
         span = Um - rho
         n_unl = max(8, inc)
@@ -130,14 +135,15 @@ def mono_path(dy, maxima, inc=INC_PER_DOUBLING):
     P = [(dy, max(8, inc // 2))]
     prev = dy
     for mx in maxima:
-        P.append((mx * dy, n_load(prev, mx * dy, inc)))
+        P += load_segments(prev, mx * dy, inc)
         prev = mx * dy
     return P
 
 
 def elastic_path(dy, inc=INC_PER_DOUBLING):
-    """Elastic loading from delta_y/100 to delta/R = 0.01 (E/sigma_y = 1000: delta_y/R ~ 5e-6)."""
-    return [(dy / 100.0, 4), (0.01 * R_MM, n_load(dy / 100.0, 0.01 * R_MM, inc // 3))]
+    """Elastic loading from delta_y/100 to delta/R = 0.01 (E/sigma_y = 1000: delta_y/R ~ 5e-6), 4 increments
+    per doubling (an elastic contact needs no finer ones)."""
+    return [(dy / 100.0, 4)] + load_segments(dy / 100.0, 0.01 * R_MM, 4)
 
 
 def run_case(tag, ratio, nu, kind, out, work, opts=None, role=''):
