@@ -152,6 +152,29 @@ def build_mesh(R, ay, L, n=6, core_fac=0.8, blend=4, qfac=1.0):
                 h0=h0, c=c, q=q, nring=nring, L=L, n=n)
 
 
+def nset_lines(name, ids):
+    """*NSET card, twelve ids a line."""
+    out = ['*NSET, NSET=%s' % name]
+    ids = list(ids)
+    for k in range(0, len(ids), 12):
+        out.append(', '.join(str(x) for x in ids[k:k + 12]))
+    return out
+
+
+def load_steps(path, nlgeom, driven='NTOP', ref='NREF'):
+    """A dummy first step with nothing moved (calculix.md: avoids the initial-interference relaxation), then one
+    *STATIC step per (U, n_incr) segment of the path with fixed increments: the driven set moves to u_z = -U; the
+    total reaction of the driven set and the displacement of the reference node are printed every increment."""
+    out = []
+    for U, ninc in [(0.0, 1)] + list(path):
+        out += ['*STEP, INC=2000' + (', NLGEOM' if nlgeom else ''), '*STATIC',
+                '%.6g, 1.0, %.6g, %.6g' % (1.0 / ninc, 1e-5, 1.0 / ninc),
+                '*BOUNDARY', '%s, 2, 2, %.12e' % (driven, -U),
+                '*NODE PRINT, NSET=%s, TOTALS=ONLY' % driven, 'RF',
+                '*NODE PRINT, NSET=%s' % ref, 'U', '*END STEP']
+    return out
+
+
 def deck(mat, path, L=0.5, n=6, core_fac=0.8, k_fac=100.0, nlgeom=False, incr=None,
          blend=4, qfac=1.0, flat_extra=1.15, plastic=True, c0_fac=0.05, hemisphere=False):
     """path: list of (U_target, n_incr) segments of the displacement U of the driven boundary (mm, >0 pressing).
@@ -196,16 +219,9 @@ def deck(mat, path, L=0.5, n=6, core_fac=0.8, k_fac=100.0, nlgeom=False, incr=No
         flat_elems.append(eid)
         # CCW in (r,z): bottom-left, bottom-right, top-right, top-left
         lines.append('%d, %d, %d, %d, %d' % (eid, fl_bot[j], fl_bot[j + 1], fl_top[j + 1], fl_top[j]))
-    lines.append('*NSET, NSET=NFLAT')
-    allfl = fl_top + fl_bot
-    for s in range(0, len(allfl), 12):
-        lines.append(', '.join(str(x) for x in allfl[s:s + 12]))
-    lines.append('*NSET, NSET=NAXIS')
-    for s in range(0, len(M['axis']), 12):
-        lines.append(', '.join(str(x) for x in M['axis'][s:s + 12]))
-    lines.append('*NSET, NSET=NTOP')
-    for s in range(0, len(M['remote']), 12):
-        lines.append(', '.join(str(x) for x in M['remote'][s:s + 12]))
+    lines += nset_lines('NFLAT', fl_top + fl_bot)
+    lines += nset_lines('NAXIS', M['axis'])
+    lines += nset_lines('NTOP', M['remote'])
     refnode = [i for i in M['remote'] if i in M['axis']][0]
     lines.append('*NSET, NSET=NREF')
     lines.append(str(refnode))
@@ -237,17 +253,7 @@ def deck(mat, path, L=0.5, n=6, core_fac=0.8, k_fac=100.0, nlgeom=False, incr=No
     lines.append('NAXIS, 1, 1')
     if not hemisphere:
         lines.append('NTOP, 1, 1')
-    # dummy first step (calculix.md: avoids initial-interference relaxation)
-    def step(U, ninc, first=False):
-        st = '*STEP, INC=2000' + (', NLGEOM' if nlgeom else '')
-        out = [st, '*STATIC', '%.6g, 1.0, %.6g, %.6g' % (1.0 / ninc, 1e-5, 1.0 / ninc)]
-        out += ['*BOUNDARY', 'NTOP, 2, 2, %.12e' % (-U)]
-        out += ['*NODE PRINT, NSET=NTOP, TOTALS=ONLY', 'RF',
-                '*NODE PRINT, NSET=NREF', 'U', '*END STEP']
-        return out
-    lines += step(0.0, 1, first=True)
-    for U, ninc in path:
-        lines += step(U, ninc)
+    lines += load_steps(path, nlgeom)
     info = dict(hemisphere=hemisphere, n_elem=ne, n_flat=len(flat_elems), h0=M['h0'], L=L * R, q=M['q'], nring=M['nring'],
                 n_core=n, K=K, refnode=refnode, n_nodes=len(nodes))
     return '\n'.join(lines) + '\n', info
