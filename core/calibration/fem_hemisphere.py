@@ -64,6 +64,8 @@ CHECKS = [
     ('elastic_nu30', 1000, 0.30, 'elastic', dict()),
     ('elastic_nu15', 1000, 0.15, 'elastic', dict()),
     ('elastic_nu45', 1000, 0.45, 'elastic', dict()),
+    # linear elasticity (no NLGEOM): the bulk compliance of a finite sphere alone, without finite-strain effects
+    ('elastic_small_nu30', 1000, 0.30, 'elastic', dict(nlgeom=False)),
 ]
 for _tag, _r in (('r3000_nu30', 3000), ('r30_nu30', 30)):
     CHECKS += [
@@ -151,6 +153,7 @@ def run_case(tag, ratio, nu, kind, out, work, opts=None, role=''):
     n = opts.pop('n', MESH_N)
     inc = opts.pop('inc', INC_PER_DOUBLING)
     k_fac = opts.pop('k_fac', 100.0)
+    nlgeom = opts.pop('nlgeom', True)
     m = fem_deck.material(E_MPA, nu, E_MPA / ratio, R_MM)
     if kind == 'elastic':
         mx = []
@@ -165,7 +168,7 @@ def run_case(tag, ratio, nu, kind, out, work, opts=None, role=''):
     Umax = max(u for u, _ in segs)
     # contact elements must exist beyond the contact edge at the largest overlap (the gap there is ~ delta)
     c0 = max(0.05, 3.0 * Umax / R_MM)
-    txt, info = fem_deck.deck(m, segs, n=n, nlgeom=True, hemisphere=True, k_fac=k_fac, c0_fac=c0,
+    txt, info = fem_deck.deck(m, segs, n=n, nlgeom=nlgeom, hemisphere=True, k_fac=k_fac, c0_fac=c0,
                               plastic=(kind != 'elastic'))
     wd = os.path.join(work, tag)
     old = os.path.join(wd, 'job.inp')
@@ -190,7 +193,7 @@ def run_case(tag, ratio, nu, kind, out, work, opts=None, role=''):
         'element_type': 'CAX8R (flat: rigid row of CAX4, all nodes fixed)',
         'contact': 'surface-to-surface penalty, frictionless, linear, K = %.3g N/mm^3 (%g E/h0), c0 = %.3g R'
                    % (info['K'], k_fac, c0),
-        'strain_theory': 'NLGEOM (finite strain and rotation)',
+        'strain_theory': 'NLGEOM (finite strain and rotation)' if nlgeom else 'small strain (geometrically linear)',
         'increments_per_doubling': inc,
         'overlap_definition': 'delta = U, the approach of the centre (equatorial plane) towards the flat',
         'ccx_version': fem_run.ccx_version(), 'wall_time_s': round(wt, 1), 'ccx_completed': ok,

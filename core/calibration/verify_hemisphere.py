@@ -134,7 +134,7 @@ def main():
              'approach of the centre, against a/R = sqrt(delta/R):\n')
     L.append('| nu | ' + ' | '.join('a/R=%g' % q for q in (0.005, 0.01, 0.02, 0.03, 0.05, 0.07, 0.1)) + ' |')
     L.append('|---|' + '---|' * 7)
-    for t in ('elastic_nu15', 'elastic_nu30', 'elastic_nu45'):
+    for t in ('elastic_nu15', 'elastic_nu30', 'elastic_nu45', 'elastic_small_nu30'):
         if t not in D:
             L.append('| %s: not yet run |' % t)
             continue
@@ -145,7 +145,7 @@ def main():
         d, F = c['delta'][s], c['F'][s]
         q = F / (4.0 / 3.0 * Es * math.sqrt(R) * d ** 1.5)
         aR = np.sqrt(d / R)
-        L.append('| %.2f | ' % h['nu'] + ' | '.join('%.4f' % np.interp(v, aR, q) for v in
+        L.append('| %.2f%s | ' % (h['nu'], ' (small strain)' if 'small' in h['strain_theory'] else '') + ' | '.join('%.4f' % np.interp(v, aR, q) for v in
                                                      (0.005, 0.01, 0.02, 0.03, 0.05, 0.07, 0.1)) + ' |')
     L.append('\nElastic part (0.2 <= delta/delta_y <= 1) of every plastic run, F_FEM/F_Hertz:\n')
     L.append('| case | min | max | points |')
