@@ -18,7 +18,8 @@ sys.path.insert(0, HERE)
 import fem_data_io as io  # noqa: E402
 from rathbone_reference import jackson_green_loading  # noqa: E402
 
-S_GRID = np.array([0.2, 0.4, 0.6, 0.8, 0.9])      # unloading positions (delta - delta_res)/(delta_max - delta_res)
+S_GRID = np.array([0.2, 0.4, 0.6, 0.8, 0.9])
+REFINED = ('_inc15', '_inc60', '_n6', '_n12', '_k10')   # tags of the refinement runs (not production settings)      # unloading positions (delta - delta_res)/(delta_max - delta_res)
 
 
 def interp_log(x, f, xq):
@@ -190,7 +191,7 @@ def main():
     L.append('|---|---|---|' + '---|' * len(xs))
     for t, c in sorted(D.items(), key=lambda kv: (kv[1]['hdr'].get('kind') != 'cyclic', kv[0])):
         h = c['hdr']
-        if h.get('kind') != 'cyclic':
+        if h.get('kind') not in ('cyclic', 'conv') or any(t.endswith(s) for s in REFINED):
             continue
         mm = measures(c)
         row = []
