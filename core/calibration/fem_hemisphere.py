@@ -148,6 +148,37 @@ def elastic_path(dy, inc=INC_PER_DOUBLING):
     return [(dy / 100.0, 4)] + load_segments(dy / 100.0, 0.01 * R_MM, 4)
 
 
+def solve(txt, wd, F_scale):
+    """Run the deck in wd (or, with --reuse, parse an identical deck already solved there); return wall time,
+    completion, and per increment the step time, total force (N), displacement U (mm), phase and cycle."""
+    old = os.path.join(wd, 'job.inp')
+    if REUSE and os.path.exists(old) and open(old).read() == txt and fem_run.ccx_completed(wd):
+        wt = fem_run.logged_time(wd)
+    else:
+        wt, rc = fem_run.run(txt, wd, timeout=6 * 3600)
+    ok = fem_run.ccx_completed(wd)
+    t, F, U = fem_run.parse_dat(os.path.join(wd, 'job.dat'))
+    F, U = -180.0 * F, -U              # ccx reports a 2-degree segment of the axisymmetric body; U > 0 pressing
+    F = np.where(np.abs(F) < 1e-12 * F_scale, 0.0, F)
+    keep = t > 1.0 + 1e-9              # drop the dummy first step
+    t, F, U = t[keep], F[keep], U[keep]
+    ph, cyc = label_phases(U, F)
+    return wt, ok, t, F, U, ph, cyc
+
+
+def write_curve(out, tag, hdr, U, F, ph, cyc):
+    """<out>/<tag>.csv in SI units (the runs are in mm), written whole or not at all."""
+    os.makedirs(out, exist_ok=True)
+    path = os.path.join(out, tag + '.csv')
+    with open(path + '.part', 'w') as f:
+        for k, v in hdr.items():
+            f.write('# %s: %s\n' % (k, v))
+        f.write('overlap_m,force_N,phase,cycle,remote_disp_m\n')
+        for i in range(len(U)):
+            f.write('%.10e,%.10e,%s,%d,%.10e\n' % (U[i] * 1e-3, F[i], ph[i], cyc[i], U[i] * 1e-3))
+    os.replace(path + '.part', path)
+
+
 def run_case(tag, ratio, nu, kind, out, work, opts=None, role=''):
     opts = dict(opts or {})
     n = opts.pop('n', MESH_N)
@@ -170,19 +201,7 @@ def run_case(tag, ratio, nu, kind, out, work, opts=None, role=''):
     c0 = max(0.05, 3.0 * Umax / R_MM)
     txt, info = fem_deck.deck(m, segs, n=n, nlgeom=nlgeom, hemisphere=True, k_fac=k_fac, c0_fac=c0,
                               plastic=(kind != 'elastic'))
-    wd = os.path.join(work, tag)
-    old = os.path.join(wd, 'job.inp')
-    if REUSE and os.path.exists(old) and open(old).read() == txt and fem_run.ccx_completed(wd):
-        wt = fem_run.logged_time(wd)
-    else:
-        wt, rc = fem_run.run(txt, wd, timeout=6 * 3600)
-    ok = fem_run.ccx_completed(wd)
-    t, F, U = fem_run.parse_dat(os.path.join(wd, 'job.dat'))
-    F, U = -180.0 * F, -U              # ccx reports a 2-degree segment of the axisymmetric body; U > 0 pressing
-    F = np.where(np.abs(F) < 1e-12 * m['Fy'], 0.0, F)
-    keep = t > 1.0 + 1e-9              # drop the dummy first step
-    t, F, U = t[keep], F[keep], U[keep]
-    ph, cyc = label_phases(U, F)
+    wt, ok, t, F, U, ph, cyc = solve(txt, os.path.join(work, tag), m['Fy'])
     hdr = {
         'tag': tag, 'role': role, 'kind': kind,
         'E_Pa': E_MPA * 1e6, 'nu': nu, 'sigma_y_Pa': E_MPA / ratio * 1e6, 'E_over_sigma_y': ratio,
@@ -201,15 +220,7 @@ def run_case(tag, ratio, nu, kind, out, work, opts=None, role=''):
         'generated': datetime.datetime.utcnow().strftime('%Y-%m-%dT%H:%M:%SZ'),
         'generator': 'core/calibration/fem_hemisphere.py',
     }
-    os.makedirs(out, exist_ok=True)
-    path = os.path.join(out, tag + '.csv')
-    with open(path + '.part', 'w') as f:
-        for k, v in hdr.items():
-            f.write('# %s: %s\n' % (k, v))
-        f.write('overlap_m,force_N,phase,cycle,remote_disp_m\n')
-        for i in range(len(t)):
-            f.write('%.10e,%.10e,%s,%d,%.10e\n' % (U[i] * 1e-3, F[i], ph[i], cyc[i], U[i] * 1e-3))
-    os.replace(path + '.part', path)
+    write_curve(out, tag, hdr, U, F, ph, cyc)
     return tag, ok, round(wt), len(t)
 
 
