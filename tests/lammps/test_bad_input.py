@@ -64,10 +64,6 @@ def test_bad_coefficients_are_named(tmp_path, coeff, words):
         assert word.lower() in message.lower(), message
 
 
-def test_newton_on_is_refused(tmp_path):
-    assert "newton off" in fails(tmp_path, newton="on")
-
-
 def test_ghost_velocities_are_required(tmp_path):
     assert "comm_modify vel yes" in fails(tmp_path, ghost_velocity="no")
 

@@ -45,10 +45,27 @@ def test_restart_on_two_ranks(tmp_path):
     screen, _ = run("settle_continue.in", tmp_path / "rst", {"steps": 2000, "every": 1000,
                                                             "restart_in": "settle.restart"}, ranks=2)
     restarted = thermo_tables(screen)[-1]
-    assert "dropped" not in screen, "the history must fit the same pair coefficients"
+    assert "Unused restart file peratom fix info" not in screen, "the history must fit the same pair coefficients"
     for column in ("f_EPCONTACT_HISTORY[3]", "f_EPCONTACT_HISTORY[4]"):
         assert restarted[column] == [0.0] * len(restarted[column]), column
     # The restarted ranks own the same atoms in the same order only if read_restart lays them out as the run that
     # wrote them did; measured: identical to the printed digits. A looser bound would still catch lost history.
     for column in ("KinEng", "c_zmean", "f_EPCONTACT_HISTORY[2]"):
         assert restarted[column] == pytest.approx(reference[column], rel=1e-9), column
+
+
+def test_restart_under_other_coefficients_starts_afresh(tmp_path):
+    """A restart file whose history was made under other laws is not read as this run's history: its fix
+    NEIGH_HISTORY has another ID (the laws' layout is in it), LAMMPS reports the data as unused, and every contact
+    starts afresh: the first check after the restart finds the contacts, all consistent."""
+    run("settle.in", tmp_path, {"steps": 4000, "every": 1000, "write_restart": 1, "restart_out": "settle.restart"})
+    same, _ = run("settle_continue.in", tmp_path / "same", {"steps": 1000, "every": 1000,
+                                                            "restart_in": tmp_path / "settle.restart"})
+    other, _ = run("settle_continue.in", tmp_path / "other", {"steps": 1000, "every": 1000, "law": "hertz",
+                                                              "wall_law": "thornton", "restart_in": tmp_path / "settle.restart"})
+    assert "Unused restart file peratom fix info" not in same
+    assert "Unused restart file peratom fix info" in other
+    assert "EPCONTACT_NEIGH_HISTORY" in other.split("Unused restart file peratom fix info")[1].splitlines()[1]
+    t = thermo_tables(other)[-1]
+    assert t["f_EPCONTACT_HISTORY[2]"][-1] > 500
+    assert t["f_EPCONTACT_HISTORY[3]"][-1] == 0 and t["f_EPCONTACT_HISTORY[4]"][-1] == 0

@@ -19,7 +19,8 @@ int64_t ContactBatch::push() {
         for (auto* v : {&overlap, &radius, &mass, &rate, &force, &lever_i, &lever_j}) v->resize(n);
         for (auto* v : {&normal, &tangential_increment, &rotation_increment, &tangential_force, &rolling_torque})
             v->resize(3 * n);
-        for (auto* v : {&atom_i, &atom_j, &record_i, &record_j}) v->resize(n);
+        for (auto* v : {&atom_i, &atom_j, &branch}) v->resize(n);
+        history.resize(n);
         state.resize(n * static_cast<std::size_t>(state_size > 0 ? state_size : 1));
     }
     return count++;
@@ -43,6 +44,7 @@ std::string ContactBatch::evaluate() {
     b.rotation_increment = rotation_increment.data();
     b.tangential_force = tangential_force.data();
     b.rolling_torque = rolling_torque.data();
+    b.branch = with_branch ? branch.data() : nullptr;
     const int32_t status = epc_batch_update(law, &b);
     if (status == EPC_OK) return "";
     return std::string(epc_status_string(status)) + ": " + epc_last_error();

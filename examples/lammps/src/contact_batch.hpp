@@ -21,8 +21,12 @@ struct ContactBatch {
     std::vector<double> overlap, radius, mass, rate, normal, tangential_increment, rotation_increment, state;
     // Outputs.
     std::vector<double> force, tangential_force, rolling_torque;
-    // Who the contact is: atoms (local index; j may be a ghost), record offsets in the history (-1: none).
-    std::vector<int> atom_i, atom_j, record_i, record_j;
+    std::vector<int32_t> branch;  // written only if with_branch (per-contact output)
+    bool with_branch = false;
+    // Who the contact is: atoms (local index; j may be a ghost) and where its history lies (the contact's doubles
+    // in LAMMPS's per-neighbour history, or in the wall's per-atom history; nullptr: none).
+    std::vector<int> atom_i, atom_j;
+    std::vector<double*> history;
     std::vector<double> lever_i, lever_j;  // distance from each centre to the contact point
 
     // Describes the law (state size, effects, swap signs); "" on success.

@@ -17,17 +17,20 @@ using namespace FixConst;
 namespace epc_lammps {
 
 FixEpcontactWall::FixEpcontactWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
-    const std::string usage = "fix epcontact/wall: expected ID group epcontact/wall zlo|zhi Z0 LAW ... or "
-                              "... zlo|zhi Z0 scene FILE WALL_MATERIAL NAME_1 .. NAME_n";
+    const std::string usage = "fix epcontact/wall: expected ID group epcontact/wall SIDE C0 LAW ... or "
+                              "... SIDE C0 scene FILE WALL_MATERIAL NAME_1 .. NAME_n (SIDE: xlo xhi ylo yhi zlo zhi)";
     if (narg < 6) error->all(FLERR, usage);
     if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
         error->all(FLERR, std::string("fix epcontact/wall needs atom_style sphere"));
     const std::string side = arg[3];
-    if (side != "zlo" && side != "zhi") error->all(FLERR, "fix epcontact/wall: wall side '" + side + "': " + usage);
-    side_ = side == "zlo" ? 1.0 : -1.0;
+    if (side.size() != 3 || side[0] < 'x' || side[0] > 'z' || (side.substr(1) != "lo" && side.substr(1) != "hi"))
+        error->all(FLERR, "fix epcontact/wall: wall side '" + side + "': " + usage);
+    axis_ = side[0] - 'x';
+    side_ = side.substr(1) == "lo" ? 1.0 : -1.0;
     char* end = nullptr;
-    z0_ = std::strtod(arg[4], &end);
-    if (!end || *end || !std::isfinite(z0_)) error->all(FLERR, std::string("fix epcontact/wall: Z0 = ") + arg[4] + " is not a finite number");
+    c0_ = std::strtod(arg[4], &end);
+    if (!end || *end || !std::isfinite(c0_))
+        error->all(FLERR, "fix epcontact/wall: " + side + " position " + arg[4] + " is not a finite number");
 
     const int ntypes = atom->ntypes;
     law_of_type_.assign(ntypes + 1, -1);
@@ -112,13 +115,14 @@ void FixEpcontactWall::post_force(int) {
     const int* type = atom->type;
     const int* mask = atom->mask;
     const int nlocal = atom->nlocal;
-    const double n[3] = {0.0, 0.0, -side_};  // from the sphere to the wall
+    double n[3] = {0.0, 0.0, 0.0};  // from the sphere to the wall
+    n[axis_] = -side_;
 
     for (ContactBatch& b : batches_) b.clear();
     for (int i = 0; i < nlocal; ++i) {
         double* s = state(i);
         const int law = law_of_type_[type[i]];
-        const double gap = side_ * (x[i][2] - z0_);  // centre to plane, > 0 on the spheres' side
+        const double gap = side_ * (x[i][axis_] - c0_);  // centre to plane, > 0 on the spheres' side
         const double delta = radius[i] - gap;
         if (!(mask[i] & groupbit) || law < 0 || delta <= 0.0) {
             std::fill(s, s + width(), 0.0);  // separated: the next touch is a fresh contact

@@ -1,11 +1,12 @@
-// fix epcontact/wall: a rigid flat plane z = Z0 that the spheres of the group touch through an epcontact law
-// (EPC_BODY_RIGID_FLAT: R* = r, m* = m, the flat's modulus infinite).
+// fix epcontact/wall: a rigid flat plane x, y or z = C0 that the spheres of the group touch through an epcontact
+// law (EPC_BODY_RIGID_FLAT: R* = r, m* = m, the flat's modulus infinite).
 //
-//   fix ID group epcontact/wall zlo|zhi Z0 LAW E nu [sigma_y] [damping e [limit]] [tangential mu] [rolling mu_r ..]
-//   fix ID group epcontact/wall zlo|zhi Z0 scene FILE.json WALL_MATERIAL NAME_1 .. NAME_ntypes
+//   fix ID group epcontact/wall SIDE C0 LAW E nu [sigma_y] [damping e [limit]] [tangential mu] [rolling mu_r ..]
+//   fix ID group epcontact/wall SIDE C0 scene FILE.json WALL_MATERIAL NAME_1 .. NAME_ntypes
 //
-// zlo: the wall is below the spheres (n = −z, from the sphere to the wall); zhi: above (n = +z).
-// δ = r − |z − Z0|; the contact point lies on the wall plane, so the lever arm is ℓ = r − δ, and
+// SIDE is xlo, xhi, ylo, yhi, zlo or zhi. zlo: the wall is below the spheres (n = −z, from the sphere to the
+// wall); zhi: above (n = +z); likewise in x and y.
+// δ = r − |z − C0| (zlo/zhi); the contact point lies on the wall plane, so the lever arm is ℓ = r − δ, and
 //   f = −F_n n + F_t,   τ = ℓ n × F_t + M_r,   Δξ = (v + ω × ℓ n) Δt,   Δθ = ω Δt   (the wall is at rest).
 // Per-atom history (one contact per atom) follows the atoms across ranks and restart files: after read_restart,
 // define the fix again with the same ID.
@@ -45,8 +46,9 @@ private:
     int width() const { return dnum_ + 1; }  // [in contact (0/1), state slots]
     double* state(int i) { return state_.data() + static_cast<std::size_t>(i) * width(); }
 
-    double z0_ = 0.0;
-    double side_ = 1.0;  // +1: zlo (spheres above), -1: zhi
+    double c0_ = 0.0;    // the plane's coordinate along axis_
+    int axis_ = 2;       // 0, 1, 2: x, y, z
+    double side_ = 1.0;  // +1: lo (spheres on the + side), -1: hi
     std::vector<int> law_of_type_;  // index into batches_, -1: no interaction
     std::vector<ContactBatch> batches_;
     epc_law* owned_law_ = nullptr;

@@ -1,12 +1,14 @@
 #include "pair_epcontact.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
 #include "fix_epcontact_history.hpp"
+#include "neigh_history_access.hpp"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -14,6 +16,7 @@
 #include "neighbor.h"
 #include "type_range.hpp"
 #include "update.h"
+#include "utils.h"
 
 using namespace LAMMPS_NS;
 
@@ -28,10 +31,11 @@ inline void cross(const double* a, const double* b, double* c) {
 }  // namespace
 
 PairEpcontact::PairEpcontact(LAMMPS* lmp) : Pair(lmp) {
-    single_enable = 0;
+    single_enable = 1;
     restartinfo = 0;  // pair_style/pair_coeff are given again after read_restart; the history fix is restored
     no_virial_fdotr_compute = 1;
     finitecutflag = 1;
+    nondefault_history_transfer = 1;  // transfer_history applies each law's swap signs
 }
 
 PairEpcontact::~PairEpcontact() {
@@ -39,10 +43,14 @@ PairEpcontact::~PairEpcontact() {
         memory->destroy(setflag);
         memory->destroy(cutsq);
     }
+    delete[] svector;
     for (epc_law*& l : owned_laws_) epc_law_destroy(&l);
     epc_scene_destroy(&scene_);
-    if (history_ && modify->nfix && modify->find_fix(FixEpcontactHistory::fix_id) >= 0)
-        modify->delete_fix(FixEpcontactHistory::fix_id);
+    // The fixes are ours: LAMMPS deletes the pair style when another replaces it (or at exit, after the fixes).
+    if (modify->nfix) {
+        if (history_ && modify->find_fix(history_.fix()->id) >= 0) modify->delete_fix(history_.fix()->id);
+        if (modify->find_fix(FixEpcontactHistory::fix_id) >= 0) modify->delete_fix(FixEpcontactHistory::fix_id);
+    }
 }
 
 void PairEpcontact::allocate() {
@@ -71,7 +79,7 @@ void PairEpcontact::settings(int narg, char** arg) {
 void PairEpcontact::coeff(int narg, char** arg) {
     if (narg < 3) error->all(FLERR, std::string("pair_coeff epcontact: expected I J LAW ... or * * scene FILE NAMES"));
     if (!allocated) allocate();
-    ensure_history();
+    ensure_diagnostics();
     const int ntypes = atom->ntypes;
     std::vector<std::string> words(arg, arg + narg);
     if (words[2] == "scene") {
@@ -91,6 +99,7 @@ void PairEpcontact::coeff(int narg, char** arg) {
         owned_laws_.clear();
         laws_.clear();
         batches_.clear();
+        single_batches_.clear();
         for (int i = 1; i <= ntypes; ++i)
             for (int j = i; j <= ntypes; ++j) {
                 const std::string &a = words[3 + i], &b = words[3 + j];
@@ -133,16 +142,47 @@ void PairEpcontact::coeff(int narg, char** arg) {
     laws_current_ = false;
 }
 
-void PairEpcontact::ensure_history() {
-    // One fix, with a fixed ID and style, so that read_restart hands it the records of the file and thermo can
-    // name it (f_EPCONTACT_HISTORY[k]) as soon as the pair coefficients are given.
-    const int ifix = modify->find_fix(FixEpcontactHistory::fix_id);
-    if (ifix < 0) {
-        modify->add_fix(std::string(FixEpcontactHistory::fix_id) + " all " + FixEpcontactHistory::style_name + " 0", 1);
-        history_ = static_cast<FixEpcontactHistory*>(modify->fix[modify->find_fix(FixEpcontactHistory::fix_id)]);
-    } else {
-        history_ = static_cast<FixEpcontactHistory*>(modify->fix[ifix]);
+void PairEpcontact::ensure_diagnostics() {
+    // The diagnostics fix, with a fixed ID and style, so that thermo can name it (f_EPCONTACT_HISTORY[k]) as soon
+    // as the pair coefficients are given.
+    if (modify->find_fix(FixEpcontactHistory::fix_id) < 0)
+        modify->add_fix(std::string(FixEpcontactHistory::fix_id) + " all " + FixEpcontactHistory::style_name, 1);
+}
+
+void PairEpcontact::ensure_history(int size_history) {
+    // The ID names the layout (per law index: law id, effects, state size; FNV-1a): the restart data of another
+    // layout, under another ID, is then never read as this one's.
+    uint64_t hash = 1469598103934665603ull;
+    auto mix = [&hash](int64_t v) {
+        for (int k = 0; k < 8; ++k) {
+            hash ^= static_cast<uint64_t>(v >> (8 * k)) & 0xff;
+            hash *= 1099511628211ull;
+        }
+    };
+    mix(size_history);
+    for (const ContactBatch& b : batches_) {
+        int32_t id = 0;
+        epc_law_id(b.law, &id);
+        mix(id);
+        mix(b.effects);
+        mix(b.state_size);
     }
+    char id[64];
+    std::snprintf(id, sizeof(id), "EPCONTACT_NEIGH_HISTORY_%08x", static_cast<unsigned>(hash ^ (hash >> 32)));
+    // Pair coefficients changed between runs (another layout), or newton did (the fix takes its communication
+    // pattern from newton at creation): a new fix; the contacts start afresh.
+    if (history_ && (std::strcmp(history_.fix()->id, id) != 0 || history_newton_ != force->newton_pair)) {
+        if (comm->me == 0 && history_newton_ != force->newton_pair)
+            error->warning(FLERR, std::string("pair epcontact: newton changed between runs; contacts start afresh"));
+        modify->delete_fix(history_.fix()->id);
+        history_ = NeighHistoryView();
+    }
+    size_history_ = size_history;
+    if (size_history == 0) return;
+    if (modify->find_fix(id) < 0) modify->add_fix(std::string(id) + " all NEIGH_HISTORY " + std::to_string(size_history), 1);
+    const std::string err = history_.bind(modify->fix[modify->find_fix(id)], this);
+    if (!err.empty()) error->all(FLERR, "pair epcontact: " + err);
+    history_newton_ = force->newton_pair;
 }
 
 int PairEpcontact::add_law(const epc_law* law, bool owned) {
@@ -151,16 +191,17 @@ int PairEpcontact::add_law(const epc_law* law, bool owned) {
     laws_.push_back(law);
     if (owned) owned_laws_.push_back(const_cast<epc_law*>(law));
     batches_.emplace_back();
-    const std::string err = batches_.back().bind(law);
+    single_batches_.emplace_back();
+    std::string err = batches_.back().bind(law);
+    if (err.empty()) err = single_batches_.back().bind(law);
     if (!err.empty()) error->all(FLERR, "pair epcontact: " + err);
+    single_batches_.back().with_branch = true;
     return static_cast<int>(laws_.size() - 1);
 }
 
 void PairEpcontact::init_style() {
     if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
         error->all(FLERR, std::string("pair epcontact needs atom_style sphere (radius, rmass, omega, torque)"));
-    if (force->newton_pair)
-        error->all(FLERR, std::string("pair epcontact needs newton off: both atoms of a contact keep its history"));
     if (std::strcmp(update->unit_style, "si") != 0)
         error->all(FLERR, std::string("pair epcontact needs units si (the epcontact library works in SI), not ") +
                               update->unit_style);
@@ -173,6 +214,7 @@ void PairEpcontact::init_style() {
         owned_laws_.clear();
         laws_.clear();
         batches_.clear();
+        single_batches_.clear();
         for (int i = 1; i <= ntypes; ++i)
             for (int j = i; j <= ntypes; ++j) {
                 LawSpec spec;
@@ -192,22 +234,30 @@ void PairEpcontact::init_style() {
         laws_current_ = true;
     }
 
-    // History: the fix made at pair_coeff; now that the laws are known, its slot count and layout.
-    int dnum = 0;
-    std::vector<std::vector<int>> signs;
-    std::vector<double> layout;
-    for (std::size_t k = 0; k < batches_.size(); ++k) {
-        const ContactBatch& b = batches_[k];
-        dnum = std::max<int>(dnum, static_cast<int>(b.state_size));
-        signs.push_back(b.swap_signs);
-        int32_t id = 0;
-        epc_law_id(b.law, &id);
-        layout.insert(layout.end(), {static_cast<double>(id), static_cast<double>(b.effects),
-                                     static_cast<double>(b.state_size)});
+    // History: LAMMPS's per-neighbour history, [law tag, state] per neighbour, if any law has state.
+    int state_max = 0;
+    for (const ContactBatch& b : batches_) state_max = std::max<int>(state_max, static_cast<int>(b.state_size));
+    ensure_history(state_max > 0 ? history_header + state_max : 0);
+    if (comm->me == 0 && !batches_.empty()) {
+        // The names of single()'s extra values (compute pair/local pN) for each law.
+        std::string names = "pair epcontact: compute pair/local p1 normal force, p2 overlap, p3 branch, p4-p6 "
+                            "tangential force";
+        for (int i = 1; i <= ntypes; ++i)
+            for (int j = i; j <= ntypes; ++j) {
+                const int law = law_index_[i][j];
+                if (law < 0 || batches_[law].state_size == 0) continue;
+                names += "; types " + std::to_string(i) + " " + std::to_string(j) + ":";
+                for (int64_t k = 0; k < batches_[law].state_size; ++k) {
+                    const char* name = nullptr;
+                    epc_law_state_slot_name(batches_[law].law, k, &name);
+                    names += " p" + std::to_string(7 + k) + " " + (name ? name : "?");
+                }
+            }
+        utils::logmesg(lmp, names + "\n");
     }
-    ensure_history();
-    history_->set_layout(dnum, layout);
-    history_->set_swap_signs(signs);
+    single_extra = 6 + state_max;
+    delete[] svector;
+    svector = new double[single_extra];
 
     // Cut-off of each type pair: r_i,max + r_j,max (a plain half list; the overlap test is exact per pair).
     std::vector<double> local(ntypes + 1, 0.0);
@@ -217,11 +267,98 @@ void PairEpcontact::init_style() {
     if (radius_max_setting_ > 0.0)
         for (double& r : type_radius_max_) r = std::max(r, radius_max_setting_);
 
-    neighbor->request(this, instance_me);
+    // A size list (cut-off r_i + r_j + skin per pair) with history: LAMMPS marks the pairs that touch at each
+    // build, and fix NEIGH_HISTORY hands them their history.
+    const int irequest = neighbor->request(this, instance_me);
+    const std::string err = request_size_history(neighbor, irequest, this, static_cast<bool>(history_));
+    if (!err.empty()) error->all(FLERR, "pair epcontact: " + err);
 }
 
 double PairEpcontact::init_one(int i, int j) {
     return type_radius_max_[i] + type_radius_max_[j];
+}
+
+void PairEpcontact::gather(ContactBatch& b, int64_t c, int i, int j, double delta, double rinv, const double* d,
+                           double dt) const {
+    const double* radius = atom->radius;
+    double** v = atom->v;
+    double** omega = atom->omega;
+    const double n[3] = {d[0] * rinv, d[1] * rinv, d[2] * rinv};
+    const double radsum = radius[i] + radius[j];
+    b.overlap[c] = delta;
+    b.radius[c] = radius[i] * radius[j] / radsum;
+    if (b.effects & EPC_EFFECT_DAMPING) {
+        const double* rmass = atom->rmass;
+        b.mass[c] = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+        const double dv[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+        b.rate[c] = dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2];
+    }
+    const double li = radius[i] - 0.5 * delta, lj = radius[j] - 0.5 * delta;
+    b.lever_i[c] = li;
+    b.lever_j[c] = lj;
+    b.atom_i[c] = i;
+    b.atom_j[c] = j;
+    double* nc = &b.normal[3 * c];
+    nc[0] = n[0];
+    nc[1] = n[1];
+    nc[2] = n[2];
+    if (b.effects & EPC_EFFECT_TANGENTIAL) {
+        double* ti = &b.tangential_increment[3 * c];
+        const double arm_i[3] = {li * n[0], li * n[1], li * n[2]};
+        const double arm_j[3] = {-lj * n[0], -lj * n[1], -lj * n[2]};
+        double wi[3], wj[3];
+        cross(omega[i], arm_i, wi);
+        cross(omega[j], arm_j, wj);
+        for (int k = 0; k < 3; ++k) ti[k] = ((v[i][k] + wi[k]) - (v[j][k] + wj[k])) * dt;
+    }
+    if (b.effects & EPC_EFFECT_ROLLING) {
+        double* ri = &b.rotation_increment[3 * c];
+        for (int k = 0; k < 3; ++k) ri[k] = (omega[i][k] - omega[j][k]) * dt;
+    }
+}
+
+void PairEpcontact::scatter(const ContactBatch& b, int64_t c, bool both) {
+    double** f = atom->f;
+    double** torque = atom->torque;
+    const int i = b.atom_i[c], j = b.atom_j[c];
+    const double* n = &b.normal[3 * c];
+    const double fn = b.force[c];
+    double fi[3] = {-fn * n[0], -fn * n[1], -fn * n[2]};
+    double ti[3] = {0, 0, 0}, tj[3] = {0, 0, 0};
+    if (b.effects & EPC_EFFECT_TANGENTIAL) {
+        const double* ft = &b.tangential_force[3 * c];
+        double nxf[3];
+        cross(n, ft, nxf);
+        for (int k = 0; k < 3; ++k) {
+            fi[k] += ft[k];
+            ti[k] = b.lever_i[c] * nxf[k];
+            tj[k] = b.lever_j[c] * nxf[k];
+        }
+    }
+    if (b.effects & EPC_EFFECT_ROLLING) {
+        const double* mr = &b.rolling_torque[3 * c];
+        for (int k = 0; k < 3; ++k) {
+            ti[k] += mr[k];
+            tj[k] -= mr[k];
+        }
+    }
+    for (int k = 0; k < 3; ++k) {
+        f[i][k] += fi[k];
+        torque[i][k] += ti[k];
+    }
+    if (both) {
+        for (int k = 0; k < 3; ++k) {
+            f[j][k] -= fi[k];
+            torque[j][k] += tj[k];
+        }
+    }
+    if (evflag) {
+        // ev_tally_xyz takes the force on i and x_i − x_j.
+        const double* xi = atom->x[i];
+        const double* xj = atom->x[j];
+        ev_tally_xyz(i, j, atom->nlocal, force->newton_pair, 0.0, 0.0, fi[0], fi[1], fi[2], xi[0] - xj[0],
+                     xi[1] - xj[1], xi[2] - xj[2]);
+    }
 }
 
 void PairEpcontact::compute(int eflag, int vflag) {
@@ -233,19 +370,23 @@ void PairEpcontact::compute(int eflag, int vflag) {
     const double dt = replay ? 0.0 : update->dt;
 
     double** x = atom->x;
-    double** v = atom->v;
-    double** f = atom->f;
-    double** omega = atom->omega;
-    double** torque = atom->torque;
     const double* radius = atom->radius;
-    const double* rmass = atom->rmass;
     const int* type = atom->type;
-    const tagint* tag = atom->tag;
     const int nlocal = atom->nlocal;
+    const bool newton = force->newton_pair != 0;
+
+    int** firstflag = nullptr;
+    double** firstvalue = nullptr;
+    if (history_) {
+        if (history_.nlocal_neigh() != nlocal || !history_.firstflag())
+            error->one(FLERR, std::string("pair epcontact: fix NEIGH_HISTORY does not hold this list's history "
+                                          "(a LAMMPS whose layout src/neigh_history_access.hpp does not match?)"));
+        firstflag = history_.firstflag();
+        firstvalue = history_.firstvalue();
+    }
+    const int dnum = size_history_;
 
     for (ContactBatch& b : batches_) b.clear();
-    history_->begin_pass();
-
     const int inum = list->inum;
     const int* ilist = list->ilist;
     const int* numneigh = list->numneigh;
@@ -254,6 +395,8 @@ void PairEpcontact::compute(int eflag, int vflag) {
         const int i = ilist[ii];
         const int* jlist = firstneigh[i];
         const int jnum = numneigh[i];
+        int* touch = firstflag ? firstflag[i] : nullptr;
+        double* all_history = firstvalue ? firstvalue[i] : nullptr;
         // Copies: the batch arrays written below are doubles too, so the compiler could not keep these in
         // registers across the loop by itself.
         const double xi[3] = {x[i][0], x[i][1], x[i][2]};
@@ -262,132 +405,110 @@ void PairEpcontact::compute(int eflag, int vflag) {
         for (int jj = 0; jj < jnum; ++jj) {
             const int j = jlist[jj] & NEIGHMASK;
             const int law = law_row[type[j]];
-            if (law < 0) continue;
             const double d[3] = {x[j][0] - xi[0], x[j][1] - xi[1], x[j][2] - xi[2]};
             const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
             const double radsum = radi + radius[j];
-            if (rsq >= radsum * radsum || rsq == 0.0) continue;
-            const double r = std::sqrt(rsq);
-            const double delta = radsum - r;
-            const double rinv = 1.0 / r;
-            const double n[3] = {d[0] * rinv, d[1] * rinv, d[2] * rinv};
-
-            ContactBatch& b = batches_[law];
-            const int64_t c = b.push();
-            b.overlap[c] = delta;
-            b.radius[c] = radius[i] * radius[j] / radsum;
-            if (b.effects & EPC_EFFECT_DAMPING) {
-                b.mass[c] = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
-                const double dv[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-                b.rate[c] = dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2];
-            }
-            const double li = radius[i] - 0.5 * delta, lj = radius[j] - 0.5 * delta;
-            b.lever_i[c] = li;
-            b.lever_j[c] = lj;
-            b.atom_i[c] = i;
-            b.atom_j[c] = j;
-            double* nc = &b.normal[3 * c];
-            nc[0] = n[0];
-            nc[1] = n[1];
-            nc[2] = n[2];
-            if (b.effects & EPC_EFFECT_TANGENTIAL) {
-                double* ti = &b.tangential_increment[3 * c];
-                const double arm_i[3] = {li * n[0], li * n[1], li * n[2]};
-                const double arm_j[3] = {-lj * n[0], -lj * n[1], -lj * n[2]};
-                double wi[3], wj[3];
-                cross(omega[i], arm_i, wi);
-                cross(omega[j], arm_j, wj);
-                for (int k = 0; k < 3; ++k) ti[k] = ((v[i][k] + wi[k]) - (v[j][k] + wj[k])) * dt;
-            }
-            if (b.effects & EPC_EFFECT_ROLLING) {
-                double* ri = &b.rotation_increment[3 * c];
-                for (int k = 0; k < 3; ++k) ri[k] = (omega[i][k] - omega[j][k]) * dt;
-            }
-            if (b.state_size == 0) {
-                // A law without state (bare Hertz, damping only) needs no history: no record, no look-up.
-                b.record_i[c] = b.record_j[c] = -1;
+            if (law < 0 || rsq >= radsum * radsum || rsq == 0.0) {
+                if (touch && touch[jj]) {  // the contact opened: the next touch is a fresh contact
+                    touch[jj] = 0;
+                    all_history[jj * dnum] = 0.0;
+                }
                 continue;
             }
-
-            // History: atom i's record is the contact as evaluated here (i = body 1). If only j (local) has one
-            // — it cannot happen between consistent steps, but is harmless — take it with the swap rule.
-            bool added_i = false, added_j = false;
-            b.record_i[c] = history_->find_or_add(i, static_cast<double>(tag[j]), law, added_i);
-            b.record_j[c] = j < nlocal ? history_->find_or_add(j, static_cast<double>(tag[i]), law, added_j) : -1;
+            const double r = std::sqrt(rsq);
+            ContactBatch& b = batches_[law];
+            const int64_t c = b.push();
+            gather(b, c, i, j, radsum - r, 1.0 / r, d, dt);
+            if (b.state_size == 0) {
+                b.history[c] = nullptr;  // a law without state (bare Hertz, damping only) keeps no history
+                continue;
+            }
+            double* h = &all_history[jj * dnum];
+            b.history[c] = h;
             double* s = &b.state[c * b.state_size];
-            if (!added_i) {
-                const double* hi = history_->state(i, b.record_i[c]);
-                for (int64_t k = 0; k < b.state_size; ++k) s[k] = hi[k];
-            } else if (j < nlocal && !added_j) {
-                const double* hj = history_->state(j, b.record_j[c]);
-                for (int64_t k = 0; k < b.state_size; ++k) s[k] = b.swap_signs[k] * hj[k];
-            } else {
+            if (touch[jj] && h[0] == law + 1) {
+                for (int64_t k = 0; k < b.state_size; ++k) s[k] = h[history_header + k];
+            } else {  // new contact, or the pair's law changed (an atom changed type): start afresh
                 for (int64_t k = 0; k < b.state_size; ++k) s[k] = 0.0;
             }
+            touch[jj] = 1;
         }
     }
 
-    for (ContactBatch& b : batches_) {
+    for (std::size_t law = 0; law < batches_.size(); ++law) {
+        ContactBatch& b = batches_[law];
         const std::string err = b.evaluate();
         if (!err.empty()) error->one(FLERR, "pair epcontact: " + err);
-        const bool tangential = (b.effects & EPC_EFFECT_TANGENTIAL) != 0;
-        const bool rolling = (b.effects & EPC_EFFECT_ROLLING) != 0;
         for (int64_t c = 0; c < b.count; ++c) {
-            const int i = b.atom_i[c], j = b.atom_j[c];
-            const double* n = &b.normal[3 * c];
-            const double fn = b.force[c];
-            double fi[3] = {-fn * n[0], -fn * n[1], -fn * n[2]};
-            double ti[3] = {0, 0, 0}, tj[3] = {0, 0, 0};
-            if (tangential) {
-                const double* ft = &b.tangential_force[3 * c];
-                double nxf[3];
-                cross(n, ft, nxf);
-                for (int k = 0; k < 3; ++k) {
-                    fi[k] += ft[k];
-                    ti[k] = b.lever_i[c] * nxf[k];
-                    tj[k] = b.lever_j[c] * nxf[k];
-                }
-            }
-            if (rolling) {
-                const double* mr = &b.rolling_torque[3 * c];
-                for (int k = 0; k < 3; ++k) {
-                    ti[k] += mr[k];
-                    tj[k] -= mr[k];
-                }
-            }
-            for (int k = 0; k < 3; ++k) {
-                f[i][k] += fi[k];
-                torque[i][k] += ti[k];
-            }
-            if (j < nlocal) {
-                for (int k = 0; k < 3; ++k) {
-                    f[j][k] -= fi[k];
-                    torque[j][k] += tj[k];
-                }
-            }
-            const double* s = &b.state[c * b.state_size];
-            if (b.record_i[c] >= 0) {
-                double* hi = history_->state(i, b.record_i[c]);
-                for (int64_t k = 0; k < b.state_size; ++k) hi[k] = s[k];
-            }
-            if (b.record_j[c] >= 0) {
-                double* hj = history_->state(j, b.record_j[c]);
-                for (int64_t k = 0; k < b.state_size; ++k) hj[k] = b.swap_signs[k] * s[k];
-            }
-            if (evflag) {
-                // ev_tally_xyz takes the force on i and x_i − x_j.
-                const double* xi = atom->x[i];
-                const double* xj = atom->x[j];
-                ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, fi[0], fi[1], fi[2], xi[0] - xj[0], xi[1] - xj[1], xi[2] - xj[2]);
+            scatter(b, c, newton || b.atom_j[c] < nlocal);
+            if (double* h = b.history[c]) {
+                h[0] = static_cast<double>(law + 1);
+                const double* s = &b.state[c * b.state_size];
+                for (int64_t k = 0; k < b.state_size; ++k) h[history_header + k] = s[k];
             }
         }
     }
-    history_->end_pass(nlocal);
+}
+
+void PairEpcontact::transfer_history(double* source, double* target) {
+    // The copy of a contact's history for its other atom: the same contact with the bodies swapped.
+    const int law = static_cast<int>(source[0]) - 1;
+    std::fill(target, target + size_history_, 0.0);
+    if (law < 0 || law >= static_cast<int>(batches_.size())) return;
+    target[0] = source[0];
+    const std::vector<int>& signs = batches_[law].swap_signs;
+    for (std::size_t k = 0; k < signs.size(); ++k) target[history_header + k] = signs[k] * source[history_header + k];
+}
+
+double PairEpcontact::single(int i, int j, int itype, int jtype, double rsq, double, double, double& fforce) {
+    // The force of the contact as the last step left it, without advancing its state: its history (found in
+    // i's or j's row of the list, whichever holds the pair), zero increments.
+    fforce = 0.0;
+    for (int k = 0; k < single_extra; ++k) svector[k] = 0.0;
+    const int law = law_index_[itype][jtype];
+    const double radsum = atom->radius[i] + atom->radius[j];
+    if (law < 0 || rsq >= radsum * radsum || rsq == 0.0) return 0.0;
+    ContactBatch& b = single_batches_[law];
+    b.clear();
+    int body1 = i, body2 = j;
+    const double* h = nullptr;
+    if (history_ && b.state_size > 0) {
+        auto find = [&](int a, int partner) -> const double* {
+            if (a >= atom->nlocal) return nullptr;
+            const int* jlist = list->firstneigh[a];
+            for (int jj = 0; jj < list->numneigh[a]; ++jj)
+                if ((jlist[jj] & NEIGHMASK) == partner)
+                    return history_.firstflag()[a][jj] ? &history_.firstvalue()[a][jj * size_history_] : nullptr;
+            return nullptr;
+        };
+        h = find(i, j);
+        if (!h && (h = find(j, i))) std::swap(body1, body2);
+    }
+    double** x = atom->x;
+    const double d[3] = {x[body2][0] - x[body1][0], x[body2][1] - x[body1][1], x[body2][2] - x[body1][2]};
+    const double r = std::sqrt(rsq);
+    const int64_t c = b.push();
+    gather(b, c, body1, body2, radsum - r, 1.0 / r, d, 0.0);
+    for (int64_t k = 0; k < b.state_size; ++k)
+        b.state[k] = h && h[0] == law + 1 ? h[history_header + k] : 0.0;
+    const std::string err = b.evaluate();
+    if (!err.empty()) error->one(FLERR, "pair epcontact single: " + err);
+    // fforce times x_i − x_j is the normal force on i.
+    fforce = b.force[0] / r;
+    const double swap = body1 == i ? 1.0 : -1.0;
+    svector[0] = b.force[0];
+    svector[1] = radsum - r;
+    svector[2] = b.branch[0];
+    if (b.effects & EPC_EFFECT_TANGENTIAL)
+        for (int k = 0; k < 3; ++k) svector[3 + k] = swap * b.tangential_force[k];
+    for (int64_t k = 0; k < b.state_size; ++k)
+        svector[6 + k] = (body1 == i ? 1 : b.swap_signs[k]) * b.state[k];
+    return 0.0;
 }
 
 double PairEpcontact::memory_usage() {
     double bytes = Pair::memory_usage();
-    for (const ContactBatch& b : batches_) bytes += (b.overlap.capacity() * 22.0 + b.state.capacity()) * sizeof(double);
+    for (const ContactBatch& b : batches_) bytes += (b.overlap.capacity() * 24.0 + b.state.capacity()) * sizeof(double);
     return bytes;
 }
 

@@ -6,8 +6,23 @@
 //   pair_coeff I J LAW E nu [sigma_y] [material2 ...] [damping e] [tangential mu] [rolling mu_r [epsd|constant]]
 //   pair_coeff * * scene FILE.json NAME_1 .. NAME_ntypes   (material names per type; NULL: no interaction)
 //
-// Needs atom_style sphere, newton off, comm_modify vel yes. Unset I-J pairs are mixed from I-I and J-J when both
-// use the same law and effects (material1 from I, material2 from J).
+// Needs atom_style sphere, comm_modify vel yes; newton on or off. Unset I-J pairs are mixed from I-I and J-J when
+// both use the same law and effects (material1 from I, material2 from J).
+//
+// History: LAMMPS's own per-neighbour mechanism (fix NEIGH_HISTORY, as pair granular; it carries the history
+// through reneighbouring, migration between ranks, newton on's reverse communication and restart files). Each
+// neighbour of a size list with history holds size_history() doubles: [law index + 1 (0: fresh), law state].
+// The tag makes transfer_history (the copy for the other atom of the contact: each state slot times its
+// epc_law_state_slot_swap_sign) law-aware, and a pair whose law changed (an atom changed type) start afresh.
+// The fix is made at init with an ID that names the laws' layout (law ids, effects, state sizes), so that a
+// restart file written under other pair coefficients is not read as this one's history (LAMMPS reports its
+// data as unused). No law with state: no history at all.
+//
+// single() (compute pair/local): energy 0, fforce from the normal force; extra values p1 normal force F_n (N),
+// p2 overlap (m), p3 branch (EPC_BRANCH_*), p4..p6 tangential force on atom i (N), p7.. the law's state slots
+// as seen from atom i (their names: epc_law_state_slot_name, printed to the log at init per type pair).
+// Energy: the library keeps no stored work per contact, so eng_vdwl stays 0; the virial is tallied per contact
+// (ev_tally_xyz: the force on i and x_i − x_j; torques do not enter it).
 //
 // Geometry of a contact (i, j) — the library's convention, body 1 = i:
 //   n = (x_j − x_i)/|x_j − x_i| (from i to j), δ = r_i + r_j − |x_j − x_i|, R* = r_i r_j/(r_i + r_j),
@@ -29,11 +44,10 @@
 #include "contact_batch.hpp"
 #include "epcontact/epcontact.h"
 #include "law_spec.hpp"
+#include "neigh_history_access.hpp"
 #include "pair.h"
 
 namespace epc_lammps {
-
-class FixEpcontactHistory;
 
 class PairEpcontact : public LAMMPS_NS::Pair {
 public:
@@ -46,14 +60,26 @@ public:
     void init_style() override;
     double init_one(int i, int j) override;
     double memory_usage() override;
+    double single(int i, int j, int itype, int jtype, double rsq, double factor_coul, double factor_lj,
+                  double& fforce) override;
+    void transfer_history(double* source, double* target) override;
 
-    // For tests and diagnostics: contacts evaluated in the last pass, per law.
+    // For diagnostics (fix EPCONTACT/HISTORY): the laws, the history layout, the list it lives on.
     const std::vector<ContactBatch>& batches() const { return batches_; }
+    const NeighHistoryView& history() const { return history_; }
+    int size_history() const { return size_history_; }
+    LAMMPS_NS::NeighList* neighbour_list() const { return list; }
+    static constexpr int history_header = 1;  // the law tag before the state slots
 
 private:
     void allocate();
     int add_law(const epc_law* law, bool owned);
-    void ensure_history();
+    void ensure_diagnostics();
+    void ensure_history(int size_history);
+    // Fills the inputs of contact c of batch b (atoms i, j of the geometry in the comments above); dt = 0 for an
+    // evaluation that must not advance the state.
+    void gather(ContactBatch& b, int64_t c, int i, int j, double delta, double rinv, const double* d, double dt) const;
+    void scatter(const ContactBatch& b, int64_t c, bool newton);
 
     double radius_max_setting_ = 0.0;
     std::vector<double> type_radius_max_;        // per type, set at init
@@ -66,7 +92,10 @@ private:
     epc_scene* scene_ = nullptr;
     bool scene_mode_ = false;
     bool laws_current_ = false;  // laws_ match the coefficients
-    FixEpcontactHistory* history_ = nullptr;
+    NeighHistoryView history_;    // the NEIGH_HISTORY fix, if a law has state
+    int size_history_ = 0;
+    int history_newton_ = 0;      // newton_pair when the history fix was made
+    std::vector<ContactBatch> single_batches_;  // per law, one contact for single()
     long long last_step_ = -1;
 };
 
