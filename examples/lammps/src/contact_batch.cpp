@@ -12,18 +12,21 @@ std::string ContactBatch::bind(const epc_law* l) {
     return "";
 }
 
-int64_t ContactBatch::push() {
-    const std::size_t needed = static_cast<std::size_t>(count + 1);
-    if (needed > overlap.size()) {
-        const std::size_t n = needed < 64 ? 64 : 2 * needed;
-        for (auto* v : {&overlap, &radius, &mass, &rate, &force, &lever_i, &lever_j}) v->resize(n);
-        for (auto* v : {&normal, &tangential_increment, &rotation_increment, &tangential_force, &rolling_torque})
-            v->resize(3 * n);
-        for (auto* v : {&atom_i, &atom_j, &branch}) v->resize(n);
-        history.resize(n);
-        state.resize(n * static_cast<std::size_t>(state_size > 0 ? state_size : 1));
-    }
-    return count++;
+void ContactBatch::grow(int64_t needed) {
+    if (static_cast<std::size_t>(needed) <= overlap.size()) return;
+    const std::size_t n = needed < 64 ? 64 : 2 * static_cast<std::size_t>(needed);
+    for (auto* v : {&overlap, &radius, &mass, &rate, &force, &lever_i, &lever_j}) v->resize(n);
+    for (auto* v : {&normal, &tangential_increment, &rotation_increment, &tangential_force, &rolling_torque})
+        v->resize(3 * n);
+    for (auto* v : {&atom_i, &atom_j, &branch}) v->resize(n);
+    history.resize(n);
+    state.resize(n * static_cast<std::size_t>(state_size > 0 ? state_size : 1));
+}
+
+ContactBatch::Arrays ContactBatch::arrays() {
+    return {overlap.data(), radius.data(), mass.data(), rate.data(), normal.data(), tangential_increment.data(),
+            rotation_increment.data(), state.data(), force.data(), tangential_force.data(), rolling_torque.data(),
+            lever_i.data(), lever_j.data(), atom_i.data(), atom_j.data(), history.data()};
 }
 
 std::string ContactBatch::evaluate() {

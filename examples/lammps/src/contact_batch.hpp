@@ -29,11 +29,26 @@ struct ContactBatch {
     std::vector<double*> history;
     std::vector<double> lever_i, lever_j;  // distance from each centre to the contact point
 
+    // Raw pointers to the arrays, for a gather loop that keeps them in registers; valid until the next grow().
+    struct Arrays {
+        double *overlap, *radius, *mass, *rate, *normal, *tangential_increment, *rotation_increment, *state;
+        double *force, *tangential_force, *rolling_torque, *lever_i, *lever_j;
+        int *atom_i, *atom_j;
+        double** history;
+    };
+
     // Describes the law (state size, effects, swap signs); "" on success.
     std::string bind(const epc_law* l);
     void clear() { count = 0; }
     // Makes room for one more contact and returns its index.
-    int64_t push();
+    int64_t push() {
+        if (static_cast<std::size_t>(count) == overlap.size()) grow(count + 1);
+        return count++;
+    }
+    // Makes room for at least `needed` contacts (doubling).
+    void grow(int64_t needed);
+    int64_t capacity() const { return static_cast<int64_t>(overlap.size()); }
+    Arrays arrays();
     // Runs epc_batch_update over the gathered contacts; "" on success, else the library's message.
     std::string evaluate();
 };

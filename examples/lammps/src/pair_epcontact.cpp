@@ -278,88 +278,97 @@ double PairEpcontact::init_one(int i, int j) {
     return type_radius_max_[i] + type_radius_max_[j];
 }
 
-void PairEpcontact::gather(ContactBatch& b, int64_t c, int i, int j, double delta, double rinv, const double* d,
-                           double dt) const {
-    const double* radius = atom->radius;
-    double** v = atom->v;
-    double** omega = atom->omega;
+namespace {
+
+// The per-atom arrays the contact loop reads and writes, loaded once per evaluation.
+struct AtomArrays {
+    double **x, **v, **omega, **f, **torque;
+    const double *radius, *rmass;
+    explicit AtomArrays(const Atom* atom)
+        : x(atom->x), v(atom->v), omega(atom->omega), f(atom->f), torque(atom->torque), radius(atom->radius),
+          rmass(atom->rmass) {}
+};
+
+// Fills the inputs of contact c (atoms i, j; d = x_j − x_i, r = |d|) in the geometry of pair_epcontact.hpp; dt = 0
+// for an evaluation that must not advance the state.
+[[gnu::always_inline]] inline void gather(const AtomArrays& at, const ContactBatch::Arrays& a, int32_t effects,
+                                          int64_t c, int i, int j, double delta, double rinv, const double* d,
+                                          double dt) {
     const double n[3] = {d[0] * rinv, d[1] * rinv, d[2] * rinv};
-    const double radsum = radius[i] + radius[j];
-    b.overlap[c] = delta;
-    b.radius[c] = radius[i] * radius[j] / radsum;
-    if (b.effects & EPC_EFFECT_DAMPING) {
-        const double* rmass = atom->rmass;
-        b.mass[c] = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
-        const double dv[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-        b.rate[c] = dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2];
+    const double ri = at.radius[i], rj = at.radius[j];
+    a.overlap[c] = delta;
+    a.radius[c] = ri * rj / (ri + rj);
+    if (effects & EPC_EFFECT_DAMPING) {
+        a.mass[c] = at.rmass[i] * at.rmass[j] / (at.rmass[i] + at.rmass[j]);
+        const double* vi = at.v[i];
+        const double* vj = at.v[j];
+        a.rate[c] = (vi[0] - vj[0]) * n[0] + (vi[1] - vj[1]) * n[1] + (vi[2] - vj[2]) * n[2];
     }
-    const double li = radius[i] - 0.5 * delta, lj = radius[j] - 0.5 * delta;
-    b.lever_i[c] = li;
-    b.lever_j[c] = lj;
-    b.atom_i[c] = i;
-    b.atom_j[c] = j;
-    double* nc = &b.normal[3 * c];
+    const double li = ri - 0.5 * delta, lj = rj - 0.5 * delta;
+    a.lever_i[c] = li;
+    a.lever_j[c] = lj;
+    a.atom_i[c] = i;
+    a.atom_j[c] = j;
+    double* nc = &a.normal[3 * c];
     nc[0] = n[0];
     nc[1] = n[1];
     nc[2] = n[2];
-    if (b.effects & EPC_EFFECT_TANGENTIAL) {
-        double* ti = &b.tangential_increment[3 * c];
-        const double arm_i[3] = {li * n[0], li * n[1], li * n[2]};
-        const double arm_j[3] = {-lj * n[0], -lj * n[1], -lj * n[2]};
-        double wi[3], wj[3];
-        cross(omega[i], arm_i, wi);
-        cross(omega[j], arm_j, wj);
-        for (int k = 0; k < 3; ++k) ti[k] = ((v[i][k] + wi[k]) - (v[j][k] + wj[k])) * dt;
+    if (effects & EPC_EFFECT_TANGENTIAL) {
+        // c_i − c_j = v_i − v_j + ω_i × (ℓ_i n) + ω_j × (ℓ_j n) = v_i − v_j + (ℓ_i ω_i + ℓ_j ω_j) × n
+        const double* vi = at.v[i];
+        const double* vj = at.v[j];
+        const double* wi = at.omega[i];
+        const double* wj = at.omega[j];
+        const double w[3] = {li * wi[0] + lj * wj[0], li * wi[1] + lj * wj[1], li * wi[2] + lj * wj[2]};
+        double wxn[3];
+        cross(w, n, wxn);
+        double* ti = &a.tangential_increment[3 * c];
+        for (int k = 0; k < 3; ++k) ti[k] = (vi[k] - vj[k] + wxn[k]) * dt;
     }
-    if (b.effects & EPC_EFFECT_ROLLING) {
-        double* ri = &b.rotation_increment[3 * c];
-        for (int k = 0; k < 3; ++k) ri[k] = (omega[i][k] - omega[j][k]) * dt;
+    if (effects & EPC_EFFECT_ROLLING) {
+        double* rot = &a.rotation_increment[3 * c];
+        for (int k = 0; k < 3; ++k) rot[k] = (at.omega[i][k] - at.omega[j][k]) * dt;
     }
 }
 
-void PairEpcontact::scatter(const ContactBatch& b, int64_t c, bool both) {
-    double** f = atom->f;
-    double** torque = atom->torque;
-    const int i = b.atom_i[c], j = b.atom_j[c];
-    const double* n = &b.normal[3 * c];
-    const double fn = b.force[c];
-    double fi[3] = {-fn * n[0], -fn * n[1], -fn * n[2]};
-    double ti[3] = {0, 0, 0}, tj[3] = {0, 0, 0};
-    if (b.effects & EPC_EFFECT_TANGENTIAL) {
-        const double* ft = &b.tangential_force[3 * c];
+// Adds contact c's force and torques to atom i and (both) atom j; returns the force on i.
+[[gnu::always_inline]] inline void scatter(const AtomArrays& at, const ContactBatch::Arrays& a, int32_t effects,
+                                           int64_t c, bool both, double* fi) {
+    const int i = a.atom_i[c], j = a.atom_j[c];
+    const double* n = &a.normal[3 * c];
+    const double fn = a.force[c];
+    fi[0] = -fn * n[0];
+    fi[1] = -fn * n[1];
+    fi[2] = -fn * n[2];
+    double* ti = at.torque[i];
+    double* tj = at.torque[j];
+    if (effects & EPC_EFFECT_TANGENTIAL) {
+        const double* ft = &a.tangential_force[3 * c];
         double nxf[3];
         cross(n, ft, nxf);
+        const double li = a.lever_i[c], lj = a.lever_j[c];
         for (int k = 0; k < 3; ++k) {
             fi[k] += ft[k];
-            ti[k] = b.lever_i[c] * nxf[k];
-            tj[k] = b.lever_j[c] * nxf[k];
+            ti[k] += li * nxf[k];
+            if (both) tj[k] += lj * nxf[k];
         }
     }
-    if (b.effects & EPC_EFFECT_ROLLING) {
-        const double* mr = &b.rolling_torque[3 * c];
+    if (effects & EPC_EFFECT_ROLLING) {
+        const double* mr = &a.rolling_torque[3 * c];
         for (int k = 0; k < 3; ++k) {
             ti[k] += mr[k];
-            tj[k] -= mr[k];
+            if (both) tj[k] -= mr[k];
         }
     }
-    for (int k = 0; k < 3; ++k) {
-        f[i][k] += fi[k];
-        torque[i][k] += ti[k];
-    }
+    double* f_i = at.f[i];
+    for (int k = 0; k < 3; ++k) f_i[k] += fi[k];
     if (both) {
-        for (int k = 0; k < 3; ++k) {
-            f[j][k] -= fi[k];
-            torque[j][k] += tj[k];
-        }
-    }
-    if (evflag) {
-        // ev_tally_xyz takes the force on i and x_i − x_j.
-        const double* xi = atom->x[i];
-        const double* xj = atom->x[j];
-        ev_tally_xyz(i, j, atom->nlocal, force->newton_pair, 0.0, 0.0, fi[0], fi[1], fi[2], xi[0] - xj[0],
-                     xi[1] - xj[1], xi[2] - xj[2]);
+        double* f_j = at.f[j];
+        for (int k = 0; k < 3; ++k) f_j[k] -= fi[k];
     }
 }
+
+}  // namespace
 
 void PairEpcontact::compute(int eflag, int vflag) {
     ev_init(eflag, vflag);
@@ -369,8 +378,9 @@ void PairEpcontact::compute(int eflag, int vflag) {
     last_step_ = update->ntimestep;
     const double dt = replay ? 0.0 : update->dt;
 
-    double** x = atom->x;
-    const double* radius = atom->radius;
+    const AtomArrays at(atom);
+    double** x = at.x;
+    const double* radius = at.radius;
     const int* type = atom->type;
     const int nlocal = atom->nlocal;
     const bool newton = force->newton_pair != 0;
@@ -386,7 +396,12 @@ void PairEpcontact::compute(int eflag, int vflag) {
     }
     const int dnum = size_history_;
 
-    for (ContactBatch& b : batches_) b.clear();
+    const std::size_t nlaws = batches_.size();
+    arrays_.resize(nlaws);
+    for (std::size_t law = 0; law < nlaws; ++law) {
+        batches_[law].clear();
+        arrays_[law] = batches_[law].arrays();
+    }
     const int inum = list->inum;
     const int* ilist = list->ilist;
     const int* numneigh = list->numneigh;
@@ -397,8 +412,6 @@ void PairEpcontact::compute(int eflag, int vflag) {
         const int jnum = numneigh[i];
         int* touch = firstflag ? firstflag[i] : nullptr;
         double* all_history = firstvalue ? firstvalue[i] : nullptr;
-        // Copies: the batch arrays written below are doubles too, so the compiler could not keep these in
-        // registers across the loop by itself.
         const double xi[3] = {x[i][0], x[i][1], x[i][2]};
         const double radi = radius[i];
         const int* law_row = law_index_[type[i]].data();
@@ -417,34 +430,53 @@ void PairEpcontact::compute(int eflag, int vflag) {
             }
             const double r = std::sqrt(rsq);
             ContactBatch& b = batches_[law];
-            const int64_t c = b.push();
-            gather(b, c, i, j, radsum - r, 1.0 / r, d, dt);
-            if (b.state_size == 0) {
-                b.history[c] = nullptr;  // a law without state (bare Hertz, damping only) keeps no history
+            const int64_t c = b.count;
+            if (c == b.capacity()) {
+                b.grow(c + 1);
+                arrays_[law] = b.arrays();
+            }
+            b.count = c + 1;
+            const ContactBatch::Arrays& a = arrays_[law];
+            gather(at, a, b.effects, c, i, j, radsum - r, 1.0 / r, d, dt);
+            const int64_t ns = b.state_size;
+            if (ns == 0) {
+                a.history[c] = nullptr;  // a law without state (bare Hertz, damping only) keeps no history
                 continue;
             }
             double* h = &all_history[jj * dnum];
-            b.history[c] = h;
-            double* s = &b.state[c * b.state_size];
+            a.history[c] = h;
+            double* s = &a.state[c * ns];
             if (touch[jj] && h[0] == law + 1) {
-                for (int64_t k = 0; k < b.state_size; ++k) s[k] = h[history_header + k];
+                for (int64_t k = 0; k < ns; ++k) s[k] = h[history_header + k];
             } else {  // new contact, or the pair's law changed (an atom changed type): start afresh
-                for (int64_t k = 0; k < b.state_size; ++k) s[k] = 0.0;
+                for (int64_t k = 0; k < ns; ++k) s[k] = 0.0;
             }
             touch[jj] = 1;
         }
     }
 
-    for (std::size_t law = 0; law < batches_.size(); ++law) {
+    for (std::size_t law = 0; law < nlaws; ++law) {
         ContactBatch& b = batches_[law];
         const std::string err = b.evaluate();
         if (!err.empty()) error->one(FLERR, "pair epcontact: " + err);
+        const ContactBatch::Arrays& a = arrays_[law];
+        const int32_t effects = b.effects;
+        const int64_t ns = b.state_size;
+        const double tag = static_cast<double>(law + 1);
         for (int64_t c = 0; c < b.count; ++c) {
-            scatter(b, c, newton || b.atom_j[c] < nlocal);
-            if (double* h = b.history[c]) {
-                h[0] = static_cast<double>(law + 1);
-                const double* s = &b.state[c * b.state_size];
-                for (int64_t k = 0; k < b.state_size; ++k) h[history_header + k] = s[k];
+            const int j = a.atom_j[c];
+            double fi[3];
+            scatter(at, a, effects, c, newton || j < nlocal, fi);
+            if (double* h = a.history[c]) {
+                h[0] = tag;
+                const double* s = &a.state[c * ns];
+                for (int64_t k = 0; k < ns; ++k) h[history_header + k] = s[k];
+            }
+            if (evflag) {
+                // ev_tally_xyz takes the force on i and x_i − x_j.
+                const int i = a.atom_i[c];
+                ev_tally_xyz(i, j, nlocal, newton, 0.0, 0.0, fi[0], fi[1], fi[2], x[i][0] - x[j][0],
+                             x[i][1] - x[j][1], x[i][2] - x[j][2]);
             }
         }
     }
@@ -488,7 +520,7 @@ double PairEpcontact::single(int i, int j, int itype, int jtype, double rsq, dou
     const double d[3] = {x[body2][0] - x[body1][0], x[body2][1] - x[body1][1], x[body2][2] - x[body1][2]};
     const double r = std::sqrt(rsq);
     const int64_t c = b.push();
-    gather(b, c, body1, body2, radsum - r, 1.0 / r, d, 0.0);
+    gather(AtomArrays(atom), b.arrays(), b.effects, c, body1, body2, radsum - r, 1.0 / r, d, 0.0);
     for (int64_t k = 0; k < b.state_size; ++k)
         b.state[k] = h && h[0] == law + 1 ? h[history_header + k] : 0.0;
     const std::string err = b.evaluate();

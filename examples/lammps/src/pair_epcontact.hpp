@@ -76,10 +76,6 @@ private:
     int add_law(const epc_law* law, bool owned);
     void ensure_diagnostics();
     void ensure_history(int size_history);
-    // Fills the inputs of contact c of batch b (atoms i, j of the geometry in the comments above); dt = 0 for an
-    // evaluation that must not advance the state.
-    void gather(ContactBatch& b, int64_t c, int i, int j, double delta, double rinv, const double* d, double dt) const;
-    void scatter(const ContactBatch& b, int64_t c, bool newton);
 
     double radius_max_setting_ = 0.0;
     std::vector<double> type_radius_max_;        // per type, set at init
@@ -89,6 +85,7 @@ private:
     std::vector<const epc_law*> laws_;
     std::vector<epc_law*> owned_laws_;
     std::vector<ContactBatch> batches_;
+    std::vector<ContactBatch::Arrays> arrays_;  // batches_[k].arrays(), during compute()
     epc_scene* scene_ = nullptr;
     bool scene_mode_ = false;
     bool laws_current_ = false;  // laws_ match the coefficients
