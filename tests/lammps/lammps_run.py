@@ -27,6 +27,13 @@ def mpi_prefix(ranks):
     return prefix
 
 
+def preamble(newton="off"):
+    """The lines a small test input starts with: SI units, spheres, a box without periodic images, ghost
+    velocities."""
+    return ("units si\natom_style sphere\natom_modify map array\nboundary f f f\n"
+            f"newton {newton}\ncomm_modify vel yes\n")
+
+
 def run(input_name, workdir, variables=None, ranks=1, executable=None, timeout=600, check=True):
     """Runs an input (a name in INPUTS, or a path) in workdir; returns (screen text, completed process)."""
     exe = executable or DRIVER

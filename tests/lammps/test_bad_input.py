@@ -2,7 +2,7 @@
 library's validation message, passed through), before any step is run."""
 import pytest
 
-from lammps_run import run, thermo_tables
+from lammps_run import preamble, run, thermo_tables
 
 TEMPLATE = """
 units si
@@ -79,14 +79,7 @@ def test_bad_wall_is_named(tmp_path, args, word):
     assert word in message, message
 
 
-TWO_TYPES = """
-units si
-atom_style sphere
-atom_modify map array
-boundary f f f
-newton off
-comm_modify vel yes
-region box block -0.01 0.01 -0.01 0.01 -0.01 0.01
+TWO_TYPES = preamble() + """region box block -0.01 0.01 -0.01 0.01 -0.01 0.01
 create_box 2 box
 create_atoms 1 single -0.00100001 0 0
 create_atoms 2 single 0.00100001 0 0

@@ -5,16 +5,9 @@ import math
 
 import pytest
 
-from lammps_run import run, thermo_tables
+from lammps_run import preamble, run, thermo_tables
 
-PACKING = """
-units si
-atom_style sphere
-atom_modify map array
-boundary f f f
-newton {newton}
-comm_modify vel yes
-# Spacing 1.9 mm < the 2 mm diameter: every sphere overlaps its 6 lattice neighbours by 0.1 mm.
+PACKING = preamble("{newton}") + """# Spacing 1.9 mm < the 2 mm diameter: every sphere overlaps its 6 lattice neighbours by 0.1 mm.
 lattice sc 0.0019
 region box block -1 7 -1 7 -1 7
 create_box 1 box
@@ -61,14 +54,7 @@ def test_virial_is_the_sum_of_r_dot_f(tmp_path, newton, ranks):
             assert t[w][step] == pytest.approx(t[xf][step], rel=1e-9), (t["Step"][step], xf)
 
 
-COLLISION = """
-units si
-atom_style sphere
-atom_modify map array
-boundary f f f
-newton {newton}
-comm_modify vel yes
-region box block -0.01 0.01 -0.01 0.01 -0.01 0.01
+COLLISION = preamble("{newton}") + """region box block -0.01 0.01 -0.01 0.01 -0.01 0.01
 create_box 1 box
 # Centre distance 2.0002 mm, 0.3 mm off the line of approach.
 create_atoms 1 single -0.00098879 0 0
@@ -141,14 +127,7 @@ def test_pair_local_reports_the_contact(tmp_path, newton):
     assert max(abs(c) for c in t["v_fy1"]) > 0, "friction must act"
 
 
-WALL = """
-units si
-atom_style sphere
-atom_modify map array
-boundary f f f
-newton off
-comm_modify vel yes
-region box block -0.01 0.01 -0.01 0.01 -0.01 0.01
+WALL = preamble() + """region box block -0.01 0.01 -0.01 0.01 -0.01 0.01
 create_box 1 box
 create_atoms 1 single {start}
 set type 1 diameter 0.002
