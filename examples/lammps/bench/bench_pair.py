@@ -4,6 +4,7 @@ with Mindlin friction and damping), on the same settled packing, on 1 and 2 MPI 
 library against Hertz.
 Not a test: prints tables. Usage:
     bench_pair.py BUILD_DIR [--footprint 40] [--layers 13] [--steps 500] [--repeat 3] [--ranks 1 2] [--all-laws]
+                  [--newton off|on] [--packing FILE]
 BUILD_DIR is the CMake build with examples/lammps (lmp_epcontact) in it. The packing is settle.in with `layers`
 lattice layers of footprint x footprint spheres (default 40 x 40 x 13 = 20,800), written to a restart file.
 The machine's load moves the figures, so: the Pair time is CPU time (LAMMPS `timer full`: wall x %CPU, summed
@@ -65,16 +66,19 @@ def main():
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--newton", default="off")
+    ap.add_argument("--packing", help="a restart file of a packing made before (skips the settling run)")
     ap.add_argument("--all-laws", action="store_true", help="also every library law, bare, against Hertz")
     a = ap.parse_args()
     driver = str(Path(a.build).resolve() / "examples/lammps/lmp_epcontact")
     work = Path(tempfile.mkdtemp(prefix="epc_bench_"))
     spheres = a.footprint * a.footprint * a.layers
+    packing = Path(a.packing).resolve() if a.packing else work / "packing.restart"
     # The packing, settled on the largest rank count (the whole-run time is the bench's, not this).
-    run(driver, ["-in", str(INPUTS / "settle.in"), "-var", "steps", str(a.settle_steps), "-var", "every", "1000",
-                 "-var", "write_restart", "1", "-var", "restart_out", "packing.restart", "-var", "n",
-                 str(a.footprint), "-var", "fill_top", str(a.layers), "-var", "box_top", str(a.layers + 2)],
-        work, max(a.ranks))
+    if not a.packing:
+            run(driver, ["-in", str(INPUTS / "settle.in"), "-var", "steps", str(a.settle_steps), "-var", "every",
+                     "1000", "-var", "write_restart", "1", "-var", "restart_out", "packing.restart", "-var", "n",
+                     str(a.footprint), "-var", "fill_top", str(a.layers), "-var", "box_top", str(a.layers + 2)],
+            work, max(a.ranks))
     models = [("granular hertz/material", "granular", "hertz"),
               ("granular hertz/material +mindlin+damp", "granular_full", "hertz"),
               ("epcontact hertz", "epcontact", "hertz"),
@@ -98,7 +102,7 @@ def main():
                 try:
                     screen = run(driver, ["-in", str(HERE / "bench_pair.in"), "-var", "model", model, "-var", "law",
                                           law, "-var", "steps", str(a.steps), "-var", "newton", a.newton,
-                                          "-var", "restart_in", str(work / "packing.restart")], work, ranks)
+                                          "-var", "restart_in", str(packing)], work, ranks)
                 except subprocess.CalledProcessError:
                     print(f"{label}: failed on {ranks} rank(s), left out")
                     continue

@@ -331,6 +331,22 @@ struct AtomArrays {
     }
 }
 
+// Copies n state slots (a law keeps a handful: a switch beats a loop of unknown length, measured ~10% of the
+// adapter's instructions for Hertz with friction and damping).
+[[gnu::always_inline]] inline void copy_slots(double* to, const double* from, int64_t n) {
+    switch (n) {
+        case 6: to[5] = from[5]; [[fallthrough]];
+        case 5: to[4] = from[4]; [[fallthrough]];
+        case 4: to[3] = from[3]; [[fallthrough]];
+        case 3: to[2] = from[2]; [[fallthrough]];
+        case 2: to[1] = from[1]; [[fallthrough]];
+        case 1: to[0] = from[0]; [[fallthrough]];
+        case 0: return;
+        default:
+            for (int64_t k = 0; k < n; ++k) to[k] = from[k];
+    }
+}
+
 // Adds contact c's force and torques to atom i and (both) atom j; returns the force on i.
 [[gnu::always_inline]] inline void scatter(const AtomArrays& at, const ContactBatch::Arrays& a, int32_t effects,
                                            int64_t c, bool both, double* fi) {
@@ -447,7 +463,7 @@ void PairEpcontact::compute(int eflag, int vflag) {
             a.history[c] = h;
             double* s = &a.state[c * ns];
             if (touch[jj] && h[0] == law + 1) {
-                for (int64_t k = 0; k < ns; ++k) s[k] = h[history_header + k];
+                copy_slots(s, h + history_header, ns);
             } else {  // new contact, or the pair's law changed (an atom changed type): start afresh
                 for (int64_t k = 0; k < ns; ++k) s[k] = 0.0;
             }
@@ -470,7 +486,7 @@ void PairEpcontact::compute(int eflag, int vflag) {
             if (double* h = a.history[c]) {
                 h[0] = tag;
                 const double* s = &a.state[c * ns];
-                for (int64_t k = 0; k < ns; ++k) h[history_header + k] = s[k];
+                copy_slots(h + history_header, s, ns);
             }
             if (evflag) {
                 // ev_tally_xyz takes the force on i and x_i − x_j.
