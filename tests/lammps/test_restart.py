@@ -69,3 +69,21 @@ def test_restart_under_other_coefficients_starts_afresh(tmp_path):
     t = thermo_tables(other)[-1]
     assert t["f_EPCONTACT_HISTORY[2]"][-1] > 500
     assert t["f_EPCONTACT_HISTORY[3]"][-1] == 0 and t["f_EPCONTACT_HISTORY[4]"][-1] == 0
+
+
+def test_restart_while_spheres_cross_periodic_boundaries(tmp_path):
+    """At step 2500 the spheres are still falling and drifting sideways: since the last reneighbouring some have
+    crossed the periodic boundaries, so the write_restart command's own exchange and borders renumber the ghost
+    atoms before the file is written. The contacts across those boundaries must keep their own history (not that
+    of another partner): the round trip reproduces the uninterrupted run, and both records of every contact agree."""
+    screen, _ = run("settle.in", tmp_path / "ref", {"steps": 2500, "steps2": 1500, "every": 500})
+    reference = thermo_tables(screen)[-1]
+    run("settle.in", tmp_path / "rst", {"steps": 2500, "every": 500, "write_restart": 1,
+                                       "restart_out": "settle.restart"})
+    screen, _ = run("settle_continue.in", tmp_path / "rst", {"steps": 1500, "every": 500,
+                                                            "restart_in": "settle.restart"})
+    restarted = thermo_tables(screen)[-1]
+    assert restarted["Step"] == reference["Step"] == [2500, 3000, 3500, 4000]
+    assert restarted["f_EPCONTACT_HISTORY[4]"] == [0.0] * 4, "records of one contact disagree"
+    for column in ("KinEng", "c_zmean", "f_floor[3]", "f_EPCONTACT_HISTORY[2]"):
+        assert restarted[column] == pytest.approx(reference[column], rel=1e-11, abs=0), column

@@ -1,6 +1,7 @@
 #include "fix_epcontact_history.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <map>
 #include <string>
@@ -27,6 +28,7 @@ PairEpcontact* epcontact_pair(Force* force) {
 
 FixEpcontactHistory::FixEpcontactHistory(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
     if (narg != 3) error->all(FLERR, std::string("fix EPCONTACT/HISTORY: expected ID group EPCONTACT/HISTORY"));
+    restart_global = 1;
     vector_flag = 1;
     size_vector = 6;
     global_freq = 1;
@@ -51,6 +53,17 @@ void FixEpcontactHistory::pre_exchange() {
     for (int ii = 0; ii < list->inum; ++ii) {
         const int i = list->ilist[ii];
         for (int jj = 0; jj < list->numneigh[i]; ++jj) contacts_[i] += touch[i][jj] ? 1.0 : 0.0;
+    }
+}
+
+void FixEpcontactHistory::write_restart(FILE* fp) {
+    // During a run (restart every N steps) the list is that of the step just computed: hand its history to the
+    // atoms. Outside a run the last run's post_run did, and the list may no longer match the atoms.
+    PairEpcontact* pair = epcontact_pair(force);
+    if (update->whichflag != 0 && pair && pair->history()) pair->history().fix()->pre_exchange();
+    if (comm->me == 0) {
+        const int size = 0;
+        fwrite(&size, sizeof(int), 1, fp);
     }
 }
 

@@ -11,6 +11,7 @@
 //     (the two records disagree with the swap rule beyond mismatch_tolerance), 5 largest relative deviation
 //     between the two records of any contact, 6 contacts that atoms carried to this rank when they migrated
 //     (their list entries in contact at departure; cumulative, summed over ranks).
+// It also refreshes the per-atom history of fix NEIGH_HISTORY before a restart file is written during a run.
 #pragma once
 
 #include <vector>
@@ -35,6 +36,10 @@ public:
     ~FixEpcontactHistory() override;
     int setmask() override;
     void pre_exchange() override;
+    // Brings the pair style's fix NEIGH_HISTORY up to date before a restart file is written during a run (see
+    // PairEpcontact::ensure_history); writes an empty global record.
+    void write_restart(FILE* fp) override;
+    void restart(char*) override {}
     double compute_vector(int n) override;
 
     void grow_arrays(int nmax) override;

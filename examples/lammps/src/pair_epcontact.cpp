@@ -183,6 +183,12 @@ void PairEpcontact::ensure_history(int size_history) {
     const std::string err = history_.bind(modify->fix[modify->find_fix(id)], this);
     if (!err.empty()) error->all(FLERR, "pair epcontact: " + err);
     history_newton_ = force->newton_pair;
+    // This LAMMPS's FixNeighHistory::write_restart (its global restart record, empty) re-runs pre_exchange to
+    // bring the per-atom history up to date; the write_restart command calls it after its own exchange and
+    // borders, when the list's ghost indices name other atoms, so contacts across periodic or rank boundaries
+    // got other partners' history. fix EPCONTACT_HISTORY takes that record's place and refreshes only during a
+    // run (restart every N); after a run, post_run has already refreshed it, with the list still valid.
+    history_.fix()->restart_global = 0;
 }
 
 int PairEpcontact::add_law(const epc_law* law, bool owned) {
