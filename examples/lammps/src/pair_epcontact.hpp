@@ -13,7 +13,7 @@
 // through reneighbouring, migration between ranks, newton on's reverse communication and restart files). Each
 // neighbour of a size list with history holds size_history() doubles: [law index + 1 (0: fresh), law state].
 // The tag makes transfer_history (the copy for the other atom of the contact: each state slot times its
-// epc_law_state_slot_swap_sign) law-aware, and a pair whose law changed (an atom changed type) start afresh.
+// epc_law_state_slot_swap_sign) law-aware, and a pair whose law changed (an atom changed type) starts afresh.
 // The fix is made at init with an ID that names the laws' layout (law ids, effects, state sizes), so that a
 // restart file written under other pair coefficients is not read as this one's history (LAMMPS reports its
 // data as unused). No law with state: no history at all.
