@@ -5,7 +5,9 @@ import math
 
 import pytest
 
-from lammps_run import preamble, run, thermo_tables
+import ctypes
+
+from lammps_run import Abi, preamble, run, thermo_tables
 
 PACKING = preamble("{newton}") + """# Spacing 1.9 mm < the 2 mm diameter: every sphere overlaps its 6 lattice neighbours by 0.1 mm.
 lattice sc 0.0019
@@ -124,6 +126,17 @@ def test_pair_local_reports_the_contact(tmp_path, newton):
         seen.add(int(t["c_sum[5]"][k]))
     # A plastic impact goes through virgin elastic-plastic loading (2) and elastic unloading (3).
     assert {2, 3} <= seen, seen
+    # The log names the pN of the state slots as the library does (Thornton with friction: 6 slots).
+    abi = Abi()
+    law = abi.law("thornton", 200e9, 0.3, 0.2e9, effects=2, friction=0.3)
+    abi.lib.epc_law_state_slot_name.argtypes = [ctypes.c_void_p, ctypes.c_int64, ctypes.POINTER(ctypes.c_char_p)]
+    names = []
+    for slot in range(6):
+        name = ctypes.c_char_p()
+        abi.check(abi.lib.epc_law_state_slot_name(law, slot, ctypes.byref(name)))
+        names.append(f"p{7 + slot} {name.value.decode()}")
+    abi.destroy(law)
+    assert "types 1 1: " + " ".join(names) in screen
     assert max(abs(c) for c in t["v_fy1"]) > 0, "friction must act"
 
 
