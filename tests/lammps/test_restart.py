@@ -7,14 +7,20 @@ import pytest
 from lammps_run import run, thermo_tables
 
 
-def test_restart_continues_exactly(tmp_path):
-    screen, _ = run("settle.in", tmp_path / "ref", {"steps": 4000, "steps2": 3000, "every": 1000})
+def round_trip(tmp_path, split, more, every):
+    """settle.in for `split` steps then `more` in one process, and the same split by write_restart and
+    settle_continue.in: (uninterrupted, restarted) thermo tables of the second part."""
+    screen, _ = run("settle.in", tmp_path / "ref", {"steps": split, "steps2": more, "every": every})
     reference = thermo_tables(screen)[-1]
-    run("settle.in", tmp_path / "rst", {"steps": 4000, "every": 1000, "write_restart": 1,
+    run("settle.in", tmp_path / "rst", {"steps": split, "every": every, "write_restart": 1,
                                        "restart_out": "settle.restart"})
-    screen, _ = run("settle_continue.in", tmp_path / "rst", {"steps": 3000, "every": 1000,
+    screen, _ = run("settle_continue.in", tmp_path / "rst", {"steps": more, "every": every,
                                                             "restart_in": "settle.restart"})
-    restarted = thermo_tables(screen)[-1]
+    return reference, thermo_tables(screen)[-1]
+
+
+def test_restart_continues_exactly(tmp_path):
+    reference, restarted = round_trip(tmp_path, 4000, 3000, 1000)
     assert restarted["Step"] == reference["Step"] == [4000, 5000, 6000, 7000]
     # One rank, same atom order, same operations: the same numbers (printed with 12 significant digits). The
     # history counts must match too: a history lost in the file would be a different dynamics within 1000 steps.
@@ -76,13 +82,7 @@ def test_restart_while_spheres_cross_periodic_boundaries(tmp_path):
     crossed the periodic boundaries, so the write_restart command's own exchange and borders renumber the ghost
     atoms before the file is written. The contacts across those boundaries must keep their own history (not that
     of another partner): the round trip reproduces the uninterrupted run, and both records of every contact agree."""
-    screen, _ = run("settle.in", tmp_path / "ref", {"steps": 2500, "steps2": 1500, "every": 500})
-    reference = thermo_tables(screen)[-1]
-    run("settle.in", tmp_path / "rst", {"steps": 2500, "every": 500, "write_restart": 1,
-                                       "restart_out": "settle.restart"})
-    screen, _ = run("settle_continue.in", tmp_path / "rst", {"steps": 1500, "every": 500,
-                                                            "restart_in": "settle.restart"})
-    restarted = thermo_tables(screen)[-1]
+    reference, restarted = round_trip(tmp_path, 2500, 1500, 500)
     assert restarted["Step"] == reference["Step"] == [2500, 3000, 3500, 4000]
     assert restarted["f_EPCONTACT_HISTORY[4]"] == [0.0] * 4, "records of one contact disagree"
     for column in ("KinEng", "c_zmean", "f_floor[3]", "f_EPCONTACT_HISTORY[2]"):
