@@ -7,14 +7,20 @@ import pytest
 from lammps_run import run, thermo_tables
 
 
-def test_restart_continues_exactly(tmp_path):
-    screen, _ = run("settle.in", tmp_path / "ref", {"steps": 4000, "steps2": 3000, "every": 1000})
+def round_trip(tmp_path, split, more, every):
+    """settle.in for `split` steps then `more` in one process, and the same split by write_restart and
+    settle_continue.in: (uninterrupted, restarted) thermo tables of the second part."""
+    screen, _ = run("settle.in", tmp_path / "ref", {"steps": split, "steps2": more, "every": every})
     reference = thermo_tables(screen)[-1]
-    run("settle.in", tmp_path / "rst", {"steps": 4000, "every": 1000, "write_restart": 1,
+    run("settle.in", tmp_path / "rst", {"steps": split, "every": every, "write_restart": 1,
                                        "restart_out": "settle.restart"})
-    screen, _ = run("settle_continue.in", tmp_path / "rst", {"steps": 3000, "every": 1000,
+    screen, _ = run("settle_continue.in", tmp_path / "rst", {"steps": more, "every": every,
                                                             "restart_in": "settle.restart"})
-    restarted = thermo_tables(screen)[-1]
+    return reference, thermo_tables(screen)[-1]
+
+
+def test_restart_continues_exactly(tmp_path):
+    reference, restarted = round_trip(tmp_path, 4000, 3000, 1000)
     assert restarted["Step"] == reference["Step"] == [4000, 5000, 6000, 7000]
     # One rank, same atom order, same operations: the same numbers (printed with 12 significant digits). The
     # history counts must match too: a history lost in the file would be a different dynamics within 1000 steps.
@@ -45,10 +51,39 @@ def test_restart_on_two_ranks(tmp_path):
     screen, _ = run("settle_continue.in", tmp_path / "rst", {"steps": 2000, "every": 1000,
                                                             "restart_in": "settle.restart"}, ranks=2)
     restarted = thermo_tables(screen)[-1]
-    assert "dropped" not in screen, "the history must fit the same pair coefficients"
+    assert "Unused restart file peratom fix info" not in screen, "the history must fit the same pair coefficients"
     for column in ("f_EPCONTACT_HISTORY[3]", "f_EPCONTACT_HISTORY[4]"):
         assert restarted[column] == [0.0] * len(restarted[column]), column
     # The restarted ranks own the same atoms in the same order only if read_restart lays them out as the run that
     # wrote them did; measured: identical to the printed digits. A looser bound would still catch lost history.
     for column in ("KinEng", "c_zmean", "f_EPCONTACT_HISTORY[2]"):
         assert restarted[column] == pytest.approx(reference[column], rel=1e-9), column
+
+
+def test_restart_under_other_coefficients_starts_afresh(tmp_path):
+    """A restart file whose history was made under other laws is not read as this run's history: its fix
+    NEIGH_HISTORY has another ID (the laws' layout is in it), LAMMPS reports the data as unused, and every contact
+    starts afresh: the first check after the restart finds the contacts, all consistent."""
+    run("settle.in", tmp_path, {"steps": 4000, "every": 1000, "write_restart": 1, "restart_out": "settle.restart"})
+    same, _ = run("settle_continue.in", tmp_path / "same", {"steps": 1000, "every": 1000,
+                                                            "restart_in": tmp_path / "settle.restart"})
+    other, _ = run("settle_continue.in", tmp_path / "other", {"steps": 1000, "every": 1000, "law": "hertz",
+                                                              "wall_law": "thornton", "restart_in": tmp_path / "settle.restart"})
+    assert "Unused restart file peratom fix info" not in same
+    assert "Unused restart file peratom fix info" in other
+    assert "EPCONTACT_NEIGH_HISTORY" in other.split("Unused restart file peratom fix info")[1].splitlines()[1]
+    t = thermo_tables(other)[-1]
+    assert t["f_EPCONTACT_HISTORY[2]"][-1] > 500
+    assert t["f_EPCONTACT_HISTORY[3]"][-1] == 0 and t["f_EPCONTACT_HISTORY[4]"][-1] == 0
+
+
+def test_restart_while_spheres_cross_periodic_boundaries(tmp_path):
+    """At step 2500 the spheres are still falling and drifting sideways: since the last reneighbouring some have
+    crossed the periodic boundaries, so the write_restart command's own exchange and borders renumber the ghost
+    atoms before the file is written. The contacts across those boundaries must keep their own history (not that
+    of another partner): the round trip reproduces the uninterrupted run, and both records of every contact agree."""
+    reference, restarted = round_trip(tmp_path, 2500, 1500, 500)
+    assert restarted["Step"] == reference["Step"] == [2500, 3000, 3500, 4000]
+    assert restarted["f_EPCONTACT_HISTORY[4]"] == [0.0] * 4, "records of one contact disagree"
+    for column in ("KinEng", "c_zmean", "f_floor[3]", "f_EPCONTACT_HISTORY[2]"):
+        assert restarted[column] == pytest.approx(reference[column], rel=1e-11, abs=0), column
