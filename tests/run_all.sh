@@ -9,9 +9,9 @@ jobs=$(nproc)
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" -j"$jobs"
 ctest --test-dir "$build" -j"$jobs" --output-on-failure --timeout 1200
-# The whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer and the C ABI tests under valgrind
-# memcheck (tests/sanitize.sh says what each step runs); both gate the run.
-EPC_BUILD_DIR="$build" bash tests/sanitize.sh asan valgrind
+# The whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer, the C ABI tests under valgrind
+# memcheck, and the threaded tests under ThreadSanitizer (tests/sanitize.sh says what each step runs); all gate the run.
+EPC_BUILD_DIR="$build" bash tests/sanitize.sh asan valgrind tsan
 # A bounded libFuzzer run over the C ABI (60 s, fixed seed: reproducible), gating like the rest: since the magnitude
 # bounds and the impact step cap of issue 10 it draws the full double range and came back clean run after run
 # (tests/fuzz/README.md). A failure is a new bug: its input lands in build-fuzz/artifacts/ (copy it to

@@ -8,19 +8,23 @@
 #             public header) of the ordinary build under valgrind memcheck (--leak-check=full), one run per test
 #             executable. A memcheck error exits 99 (--error-exitcode=99), so it is told apart from a test that
 #             fails on its own (reported too; the asan step shows which).
+#   tsan      the threaded tests (tests/threads: many threads on one law, one handle per thread, thread-local errors,
+#             a shared scene; Python threads on one law with the GIL released) built with gcc
+#             -fsanitize=thread in their own build directory (only those targets), run by ctest; any report fails
 #   fuzz      tests/fuzz/run_fuzz.sh, bounded to EPC_FUZZ_SECONDS (default 60)
-# Usage: bash tests/sanitize.sh [asan] [valgrind] [fuzz]      (no argument: all three, in this order)
+# Usage: bash tests/sanitize.sh [asan] [valgrind] [tsan] [fuzz]   (no argument: all four, in this order)
 # Environment: EPC_BUILD_DIR (the ordinary build, default build; built if needed), EPC_SANITIZE_BUILD_DIR
-# (default build-sanitize), EPC_SANITIZE_EXCLUDE (ctest -LE regex), EPC_FUZZ_SECONDS.
+# (default build-sanitize), EPC_TSAN_BUILD_DIR (default build-tsan), EPC_SANITIZE_EXCLUDE (ctest -LE regex), EPC_FUZZ_SECONDS.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 jobs=$(nproc)
 build=${EPC_BUILD_DIR:-build}
 sanitize_build=${EPC_SANITIZE_BUILD_DIR:-build-sanitize}
+tsan_build=${EPC_TSAN_BUILD_DIR:-build-tsan}
 exclude=${EPC_SANITIZE_EXCLUDE:-python|fem|peer|lammps|install|bench}
 steps=("$@")
-[ ${#steps[@]} -eq 0 ] && steps=(asan valgrind fuzz)
+[ ${#steps[@]} -eq 0 ] && steps=(asan valgrind tsan fuzz)
 python=/usr/bin/python3
 
 elapsed() { echo "sanitize: $1 took $(( $(date +%s) - $2 )) s"; }
@@ -91,6 +95,32 @@ for t in json.load(sys.stdin)["tests"]:
   [ "$memcheck" -eq 0 ] && [ "$failing" -eq 0 ]
 }
 
+run_tsan() {
+  local t0; t0=$(date +%s)
+  # Only tests/threads and what it links (tests/support) are configured, and only their targets built: the
+  # library's own sources are instrumented too (CMAKE_*_FLAGS), at -O1 without the kernels' flattening, as for ASan.
+  local skip=() d name
+  for d in tests/*/; do
+    name=$(basename "$d")
+    case "$name" in threads|support) ;; *) skip+=("$name") ;; esac
+  done
+  # GCC's TSan: its runtime is a shared library (libtsan.so.2), which libepcontact.so (linked with --no-undefined)
+  # needs, and which Debian's uninstrumented python3 accepts preloaded; clang 14's shared TSan runtime crashes at
+  # start-up on this system (glibc 2.36).
+  local flags="-fsanitize=thread -fno-omit-frame-pointer -g -O1 -DNDEBUG -DEPC_NO_FLATTEN"
+  CC=gcc CXX=g++ cmake -S . -B "$tsan_build" -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_C_FLAGS_RELEASE="$flags" -DCMAKE_CXX_FLAGS_RELEASE="$flags" \
+    -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread \
+    -DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=thread \
+    -DEPC_BUILD_FORTRAN=OFF -DEPC_BUILD_EXAMPLES=OFF -DEPC_BUILD_CLI=OFF -DEPC_BUILD_BENCH=OFF \
+    -DEPC_SKIP_TEST_DIRS="$(IFS=';'; echo "${skip[*]}")" -DEPC_TSAN_PYTHON=ON -DPython3_EXECUTABLE="$python" >/dev/null
+  cmake --build "$tsan_build" --target epc_thread_tests epc_tsan_python_core -j"$jobs"
+  # halt_on_error: the first report fails its test (exit code 66), so "0 reports" is what a green step means.
+  TSAN_OPTIONS="halt_on_error=1 exitcode=66 second_deadlock_stack=1" \
+    ctest --test-dir "$tsan_build" -j"$jobs" --output-on-failure --timeout 600
+  elapsed "ThreadSanitizer ctest" "$t0"
+}
+
 run_fuzz() {
   local t0; t0=$(date +%s)
   bash tests/fuzz/run_fuzz.sh "${EPC_FUZZ_SECONDS:-60}"
@@ -101,7 +131,8 @@ for step in "${steps[@]}"; do
   case "$step" in
     asan) run_asan ;;
     valgrind) run_valgrind ;;
+    tsan) run_tsan ;;
     fuzz) run_fuzz ;;
-    *) echo "sanitize: unknown step $step (asan, valgrind, fuzz)" >&2; exit 2 ;;
+    *) echo "sanitize: unknown step $step (asan, valgrind, tsan, fuzz)" >&2; exit 2 ;;
   esac
 done

@@ -72,6 +72,21 @@ EPC_API const char* epc_status_string(int32_t status);
 EPC_API const char* epc_last_error(void);
 
 /* ---------------------------------------------------------------------------------------------------------
+ * Threads. Promises, checked by tests/threads under ThreadSanitizer:
+ *   - The library keeps no mutable global state and takes no lock; its only per-thread state is the message
+ *     of epc_last_error(), which calls on other threads never overwrite.
+ *   - An epc_law and an epc_scene are immutable once created: any number of threads may use one at the same
+ *     time (queries, epc_contact_create, epc_batch_update, epc_normal_impact, epc_scene_law), and the results
+ *     are bit-identical to the same calls made one after the other.
+ *   - Concurrent epc_batch_update calls, on one law or several, are safe when their state and output arrays do
+ *     not overlap (e.g. disjoint slices of one host array); they may share input arrays.
+ *   - An epc_contact is used by one thread at a time; different contacts, even of one law, run concurrently.
+ *   - Creating and destroying distinct objects may happen on any threads at once; destroy a law or a scene only
+ *     after every call that uses it (or a contact of it) has returned.
+ *   - epc_batch_update and the contact updates never allocate memory (a failing call may, for its message).
+ * ------------------------------------------------------------------------------------------------------- */
+
+/* ---------------------------------------------------------------------------------------------------------
  * Laws. Ids are stable and never reused; a library may not ship every id (epc_law_info tells).
  * ------------------------------------------------------------------------------------------------------- */
 #define EPC_LAW_HERTZ 1    /* elastic Hertz (1882) */
