@@ -1,4 +1,4 @@
-// libFuzzer target over the C ABI (issue 10). One input = one law from a fuzzed config, a few contacts, and a
+// libFuzzer target over the C ABI. One input = one law from a fuzzed config, a few contacts, and a
 // fuzzed path driven through BOTH the per-contact handles and one batch call per step. Checked on every call:
 //   - no crash, no sanitizer report (the build adds ASan + UBSan);
 //   - a failing call returns a documented status, sets a message, and leaves outputs and state untouched;
@@ -19,43 +19,13 @@
 
 #include "epcontact/epcontact.h"
 #include "fuzz_input.hpp"
+#include "harness.hpp"
 
 namespace {
 
-// Known bugs, reported to the lead (issue 10 report): unless EPC_FUZZ_STRICT=1, the fuzzer steers its inputs
-// around them, so that a bounded run still hunts for new ones. Delete an entry (and its use) once core/ is fixed;
-// tests/fuzz/regressions/ holds an input for each, replayed strictly by ctest fuzz.regressions.
-//   K1 (core/include/epcontact/core/thornton.hpp, Thornton::update): at an overlap whose force underflows to 0
-//      the update stores (δ_max = δ, F_max = 0), a state check_state rejects: the next batch call fails
-//      EPC_ERR_INVALID_STATE and set_state refuses get_state's output. Commit 548ff8e accepts it for an elastic
-//      maximum (δ below ~1e-220 m); it remains for a yielded one: with σ_y or A_y = 1e-300, δ_y underflows to 0 and
-//      the plastic force π p_y R* δ underflows to 0 too. Fix: record the maximum only if its force is > 0.
-//      Tolerated: such a state (zero force at a positive overlap, refused by set_state) is reset on both paths.
-//   K2 (overflow; fixed by the magnitude bounds of core/include/epcontact/core/input_bounds.hpp): finite inputs of
-//      absurd magnitude (E, σ_y, R*, m*, overlap rate, increments, a linear stiffness near DBL_MAX) overflowed to
-//      ±Inf/NaN with EPC_OK. Now refused with EPC_ERR_INVALID_ARGUMENT; the fuzzer draws the full double range
-//      again (special() includes DBL_MAX, 1e300, denormals and raw bit patterns) to test the bounds themselves.
-//   K4 (core/include/epcontact/core/thornton.hpp, Thornton::update, unloading): R_un = R* · F_Hertz(δ_max) / F_max
-//      is evaluated as (R* · F_Hertz) / F_max; with tiny magnitudes (R* = 3e-114 m, F_max = 9e-224 N) the product
-//      underflows to 0, R_un = 0, δ_min = −Inf, and the force is NaN with EPC_OK. Fix: R* · (F_Hertz / F_max).
-//      Likewise E = 1e-300 Pa: Eigen's norm() of a 1e-276 N tangential force underflows to 0 in the squares, so
-//      the Coulomb cap |F_t| <= μ F_n is not applied (tangential.hpp; stableNorm() or a scaled norm fixes it).
-//      No longer steered: the lower bounds (E, σ_y >= 1e-6 Pa, R* >= 1e-12 m, A_y >= 0.1) refuse such values.
-//   K5 (core/include/epcontact/core/fit_junction.hpp:67, join_fits): epc_law_create of Kogut–Etsion with a
-//      yield_pressure_factor below ~0.05, or of Jackson–Green below ~0.01 (valid: (0, 10]), fails EPC_ERR_INTERNAL
-//      "the fits do not cross above x = ...". Tolerated: that creation failure is skipped.
-//   K6 (contract): Luding (id 8) with cohesion_stiffness_ratio (parameters[2]) > 0 returns negative forces and
-//      dF/dδ = −k_c with EPC_OK, as luding.hpp documents; epcontact.h still promises F >= 0 except for a pulling
-//      dashpot. Tolerated as "may pull" until the header says which laws may (or a law query tells).
-//   K3 (core/src/impact.cpp; fixed): an overdamped impact (damping with e = 1e-99) or one whose force underflows
-//      (v = 1e-300 m/s) ran to a 10^8-step cap (seconds) before EPC_ERR_NO_CONVERGENCE. Now an impact stops after
-//      100 contact times (milliseconds at the automatic step), a given dt finer than contact time / 1e6 is refused,
-//      and 1e7 steps is the absolute cap. (Fuzzing then found v = 5e-324 m/s: R* v underflowed in t_H, t_H = Inf,
-//      the relative cap was infinite: 2e7 steps, 13 s under ASan; fixed, regressions/k10-*.) No longer steered.
-//   K9 (core laws' state_valid; fixed): epc_contact_set_state accepted a normal-law state of any finite magnitude,
-//      so a forged state (thornton F_max = 1e300 N at δ_max = 1e-4 m) could overflow the unloading curve. Stored
-//      states are now bounded by what an update can produce (core/include/epcontact/core/stored_state.hpp). No
-//      longer steered.
+// Known bugs (K1, K5; the list and the history of the others is in regressions/README.md): unless
+// EPC_FUZZ_STRICT=1 the fuzzer steers around them, so that a bounded run still hunts for new ones; ctest
+// fuzz.regressions replays an input for each strictly.
 const bool strict = [] {
     const char* s = std::getenv("EPC_FUZZ_STRICT");
     return s && *s && *s != '0';
@@ -85,9 +55,7 @@ void print_config(const epc_law_config* c) {
             std::fprintf(stderr, "  parameters[%d] = %.17g\n", k, c->parameters[k]);
 }
 
-[[noreturn]] void violated(const char* what, const char* file, int line) {
-    std::fprintf(stderr, "fuzz invariant violated at %s:%d: %s\n  last library message: %s\n", file, line, what,
-                 epc_last_error());
+void print_context() {
     print_config(context.config);
     std::fprintf(stderr, "  step %d, contact %lld: R* %.17g m, m* %.17g kg, overlap %.17g m, rate %.17g m/s\n",
                  context.step, context.contact, context.radius, context.mass, context.overlap, context.rate);
@@ -97,23 +65,11 @@ void print_config(const epc_law_config* c) {
                      context.normal[0], context.normal[1], context.normal[2], context.tangential[0],
                      context.tangential[1], context.tangential[2], context.rotation[0], context.rotation[1],
                      context.rotation[2]);
-    std::abort();
 }
-#define FUZZ_CHECK(cond, what)                              \
-    do {                                                    \
-        if (!(cond)) violated(what " [" #cond "]", __FILE__, __LINE__); \
-    } while (0)
-
-bool documented_status(int32_t s) {
-    return s == EPC_ERR_NULL_POINTER || s == EPC_ERR_STRUCT_SIZE || s == EPC_ERR_INVALID_ARGUMENT ||
-           s == EPC_ERR_UNKNOWN_LAW || s == EPC_ERR_OVERLAP_RANGE || s == EPC_ERR_INVALID_STATE ||
-           s == EPC_ERR_UNSUPPORTED || s == EPC_ERR_CAPACITY || s == EPC_ERR_NO_CONVERGENCE;
-}
-
-void check_failure(int32_t status) {
-    FUZZ_CHECK(documented_status(status), "a failing call returned an undocumented status (EPC_ERR_INTERNAL is a bug)");
-    FUZZ_CHECK(epc_last_error()[0] != '\0', "a failing call left no message");
-}
+#define FUZZ_CHECK FUZZ_REQUIRE
+using fuzz::check_ok_outputs;
+using fuzz::Outputs;
+void check_failure(int32_t status) { fuzz::require_clear_failure(status); }
 
 bool same_bits(const void* a, const void* b, size_t bytes) { return std::memcmp(a, b, bytes) == 0; }
 
@@ -127,7 +83,7 @@ epc_material fuzz_material(fuzz::Input& in) {
 
 epc_law_config fuzz_config(fuzz::Input& in) {
     epc_law_config c;
-    epc_law_config_init(&c);
+    CALL(epc_law_config_init)(&c);
     // By id, not by catalogue index: ids are stable and never reused, so a committed input keeps meaning the same
     // law when laws are added. Ids 1..12 (those not shipped fail EPC_ERR_UNKNOWN_LAW), now and then any int32.
     const uint8_t which = in.byte();
@@ -188,43 +144,12 @@ void fuzz_normal(fuzz::Input& in, double* n) {
     }
 }
 
-struct Outputs { // one contact's outputs, as the handle wrote them
-    double force, stiffness, radius, tangential[3], rolling[3];
-    int32_t branch;
-};
-
-void check_ok_outputs(const Outputs& o, const epc_law_config& c, double radius) {
-    // K6: documented in epcontact.h since the fix (opt-in adhesion of luding), so allowed in strict mode too.
-    const bool cohesive = c.law == 8 && c.parameter_count > 2 && c.parameters[2] > 0;
-    const bool may_pull = ((c.effects & EPC_EFFECT_DAMPING) && !c.limit_damping) || cohesive;
-    FUZZ_CHECK(std::isfinite(o.force), "force not finite after EPC_OK");
-    FUZZ_CHECK(o.force >= 0 || may_pull, "negative force after EPC_OK (no pulling dashpot)");
-    FUZZ_CHECK(std::isfinite(o.stiffness) && (o.stiffness >= 0 || cohesive), "stiffness not finite >= 0 after EPC_OK");
-    FUZZ_CHECK(std::isfinite(o.radius) && o.radius >= 0, "contact radius not finite >= 0 after EPC_OK");
-    FUZZ_CHECK(o.branch >= EPC_BRANCH_SEPARATED && o.branch <= EPC_BRANCH_UNLOADING, "unknown branch code");
-    for (int k = 0; k < 3; ++k)
-        FUZZ_CHECK(std::isfinite(o.tangential[k]) && std::isfinite(o.rolling[k]), "effect output not finite");
-    const double ft = std::hypot(o.tangential[0], o.tangential[1], o.tangential[2]); // no overflow in the squares
-    const double mr = std::hypot(o.rolling[0], o.rolling[1], o.rolling[2]);
-    const double fn = std::fmax(o.force, 0.0);
-    // Caps hold to 1e-9 relative, and absolutely to 1e-150 N (N m): below that the library's vector norms
-    // underflow in their squares (see K4) and the ratios go subnormal, which no host can notice.
-    if (c.effects & EPC_EFFECT_TANGENTIAL)
-        FUZZ_CHECK(ft <= c.friction_coefficient * fn * (1 + 1e-9) + 1e-150, "|F_t| > μ F_n");
-    if (c.effects & EPC_EFFECT_ROLLING) {
-        const double rolling_limit = c.rolling_friction * radius * fn;
-        const bool capped = mr <= rolling_limit * (1 + 1e-9) + 1e-150;
-        if (!capped) std::fprintf(stderr, "|M_r| = %.17g, mu_r R* F_n = %.17g\n", mr, rolling_limit);
-        FUZZ_CHECK(capped, "|M_r| > μ_r R* F_n");
-    }
-}
-
 // Bad batch shapes: each must fail with its status before anything is written.
 void probe_bad_batch_shapes(fuzz::Input& in, const epc_law* law, int64_t slots, bool effects) {
     if (2 * slots > 32) return;
     double overlap[2] = {1e-9, 2e-9}, radius = 1e-3, force[2] = {-7, -7}, state[32] = {0};
     epc_batch b;
-    epc_batch_init(&b);
+    CALL(epc_batch_init)(&b);
     b.count = 2;
     b.overlap = overlap;
     b.effective_radius = &radius;
@@ -245,7 +170,7 @@ void probe_bad_batch_shapes(fuzz::Input& in, const epc_law* law, int64_t slots, 
             b.state = nullptr;
             expected = EPC_ERR_NULL_POINTER;
     }
-    const int32_t s = epc_batch_update(law, &b);
+    const int32_t s = CALL(epc_batch_update)(law, &b);
     FUZZ_CHECK(s != EPC_OK, "a malformed batch was accepted");
     check_failure(s);
     // A law with effects may first reject its missing effect inputs; a bare law must name this defect.
@@ -261,21 +186,21 @@ void run(fuzz::Input& in) {
     context.config = &config;
     if (trace) print_config(&config);
     epc_law* law = reinterpret_cast<epc_law*>(0x1);
-    const int32_t created = epc_law_create(&config, &law);
+    const int32_t created = CALL(epc_law_create)(&config, &law);
     if (created != EPC_OK) {
-        if (!strict && created == EPC_ERR_INTERNAL && std::strstr(epc_last_error(), "fits do not cross")) return; // K5
+        if (!strict && created == EPC_ERR_INTERNAL && std::strstr(CALL(epc_last_error)(), "fits do not cross")) return; // K5
         check_failure(created);
         FUZZ_CHECK(law == nullptr, "a failed epc_law_create left *law set");
         return;
     }
     FUZZ_CHECK(law != nullptr, "epc_law_create returned EPC_OK and no law");
     int64_t slots = -1;
-    FUZZ_CHECK(epc_law_state_size(law, &slots) == EPC_OK && slots >= 0 && slots <= 64, "state size");
+    FUZZ_CHECK(CALL(epc_law_state_size)(law, &slots) == EPC_OK && slots >= 0 && slots <= 64, "state size");
     for (int64_t k = 0; k < slots; ++k) {
         const char* name = nullptr;
         int32_t sign = 0;
-        FUZZ_CHECK(epc_law_state_slot_name(law, k, &name) == EPC_OK && name, "slot name");
-        FUZZ_CHECK(epc_law_state_slot_swap_sign(law, k, &sign) == EPC_OK && (sign == 1 || sign == -1), "swap sign");
+        FUZZ_CHECK(CALL(epc_law_state_slot_name)(law, k, &name) == EPC_OK && name, "slot name");
+        FUZZ_CHECK(CALL(epc_law_state_slot_swap_sign)(law, k, &sign) == EPC_OK && (sign == 1 || sign == -1), "swap sign");
     }
     const bool effects = config.effects != 0;
 
@@ -288,13 +213,13 @@ void run(fuzz::Input& in) {
         radius[i] = broadcast_radius && i > 0 ? radius[0] : in.positive(1e-6, 1.0);
         mass[i] = in.chance(240) ? in.positive(1e-9, 1e3) : in.special();
         epc_contact* c = reinterpret_cast<epc_contact*>(0x1);
-        const int32_t s = epc_contact_create(law, radius[i], mass[i], &c);
+        const int32_t s = CALL(epc_contact_create)(law, radius[i], mass[i], &c);
         if (s != EPC_OK) {
             check_failure(s);
             FUZZ_CHECK(c == nullptr, "a failed epc_contact_create left *contact set");
             radius[i] = broadcast_radius && i > 0 ? radius[0] : 1e-3; // carry on with a valid contact
             mass[i] = 1e-3;
-            FUZZ_CHECK(epc_contact_create(law, radius[i], mass[i], &c) == EPC_OK, "contact create");
+            FUZZ_CHECK(CALL(epc_contact_create)(law, radius[i], mass[i], &c) == EPC_OK, "contact create");
             if (broadcast_radius && i == 0) for (auto& r : radius) r = radius[0];
         }
         contacts[i] = c;
@@ -303,7 +228,7 @@ void run(fuzz::Input& in) {
     for (int64_t i = 0; i < n; ++i) {
         epc_law_scales sc{};
         sc.struct_size = sizeof sc;
-        FUZZ_CHECK(epc_law_scales_get(law, radius[i], &sc) == EPC_OK, "scales");
+        FUZZ_CHECK(CALL(epc_law_scales_get)(law, radius[i], &sc) == EPC_OK, "scales");
         FUZZ_CHECK(std::isfinite(sc.max_overlap) && sc.max_overlap > 0, "max_overlap");
         shapes[i] = Shape{sc.yield_overlap > 0 ? sc.yield_overlap : 1e-4 * radius[i], sc.max_overlap};
     }
@@ -319,7 +244,7 @@ void run(fuzz::Input& in) {
     std::vector<int32_t> branch(n);
     const bool in_place = in.chance(24); // force written over the overlap array (allowed by the header)
     epc_batch b;
-    epc_batch_init(&b);
+    CALL(epc_batch_init)(&b);
     b.count = n;
     b.overlap = overlap.data();
     b.effective_radius = radius.data();
@@ -365,16 +290,16 @@ void run(fuzz::Input& in) {
         if (slots > 0 && in.chance(40)) {
             const int64_t i = in.byte() % n, k = in.byte() % slots;
             std::vector<double> s(slots);
-            FUZZ_CHECK(epc_contact_get_state(contacts[i], s.data(), slots) == EPC_OK, "get_state");
+            FUZZ_CHECK(CALL(epc_contact_get_state)(contacts[i], s.data(), slots) == EPC_OK, "get_state");
             s[k] = in.chance(128) ? in.special() : s[k] * (1 + (2 * in.unit() - 1));
-            const int32_t st = epc_contact_set_state(contacts[i], s.data(), slots);
+            const int32_t st = CALL(epc_contact_set_state)(contacts[i], s.data(), slots);
             if (st == EPC_OK) {
                 for (int64_t q = 0; q < slots; ++q) slot(i, q) = s[q];
             } else {
                 check_failure(st);
                 FUZZ_CHECK(st == EPC_ERR_INVALID_STATE, "set_state rejected a value with another status");
                 std::vector<double> now(slots);
-                epc_contact_get_state(contacts[i], now.data(), slots);
+                CALL(epc_contact_get_state)(contacts[i], now.data(), slots);
                 for (int64_t q = 0; q < slots; ++q)
                     FUZZ_CHECK(same_bits(&now[q], &slot(i, q), sizeof(double)), "a rejected set_state changed the state");
                 for (int64_t q = 0; q < slots; ++q) slot(i, q) = s[q]; // give the batch the same bad state
@@ -388,14 +313,14 @@ void run(fuzz::Input& in) {
             context.step = t, context.contact = i, context.radius = radius[i], context.mass = mass[i];
             context.overlap = overlap_in[i], context.rate = rate[i];
             context.normal = &normal[3 * i], context.tangential = &dxt[3 * i], context.rotation = &dth[3 * i];
-            FUZZ_CHECK(epc_contact_get_state(contacts[i], before[i].data(), slots) == EPC_OK, "get_state");
+            FUZZ_CHECK(CALL(epc_contact_get_state)(contacts[i], before[i].data(), slots) == EPC_OK, "get_state");
             Outputs o;
             for (double* p : {&o.force, &o.stiffness, &o.radius}) *p = -7.0;
             for (int k = 0; k < 3; ++k) o.tangential[k] = o.rolling[k] = 0.0;
             o.branch = -7;
             if (!effects && in.chance(160)) {
-                status[i] = epc_contact_update(contacts[i], overlap_in[i], &o.force, &o.stiffness, &o.radius);
-                if (status[i] == EPC_OK) epc_contact_branch(contacts[i], &o.branch);
+                status[i] = CALL(epc_contact_update)(contacts[i], overlap_in[i], &o.force, &o.stiffness, &o.radius);
+                if (status[i] == EPC_OK) CALL(epc_contact_branch)(contacts[i], &o.branch);
             } else {
                 epc_contact_input ci{};
                 ci.struct_size = sizeof ci;
@@ -407,7 +332,7 @@ void run(fuzz::Input& in) {
                 epc_contact_output co{};
                 co.struct_size = sizeof co;
                 co.force = -7;
-                status[i] = epc_contact_update_effects(contacts[i], &ci, &co);
+                status[i] = CALL(epc_contact_update_effects)(contacts[i], &ci, &co);
                 if (status[i] == EPC_OK) {
                     o.force = co.force, o.stiffness = co.stiffness, o.radius = co.contact_radius, o.branch = co.branch;
                     std::memcpy(o.tangential, co.tangential_force, sizeof o.tangential);
@@ -424,21 +349,21 @@ void run(fuzz::Input& in) {
             if (status[i] == EPC_OK) {
                 check_ok_outputs(o, config, radius[i]);
                 std::vector<double> now(std::max<int64_t>(slots, 1));
-                epc_contact_get_state(contacts[i], now.data(), slots);
+                CALL(epc_contact_get_state)(contacts[i], now.data(), slots);
                 epc_contact* probe = nullptr;
-                FUZZ_CHECK(epc_contact_create(law, radius[i], mass[i], &probe) == EPC_OK, "probe contact");
-                const int32_t back = epc_contact_set_state(probe, now.data(), slots);
+                FUZZ_CHECK(CALL(epc_contact_create)(law, radius[i], mass[i], &probe) == EPC_OK, "probe contact");
+                const int32_t back = CALL(epc_contact_set_state)(probe, now.data(), slots);
                 if (back != EPC_OK && !strict && o.force == 0.0 && overlap_in[i] > 0.0) {
                     k1[i] = 1; // K1: reset after the batch has run
                 } else {
                     FUZZ_CHECK(back == EPC_OK, "a state produced by an update is rejected by epc_contact_set_state");
                 }
-                epc_contact_destroy(&probe);
+                CALL(epc_contact_destroy)(&probe);
             } else {
                 check_failure(status[i]);
                 FUZZ_CHECK(o.force == -7.0 && o.stiffness == -7.0 && o.radius == -7.0, "a failed update wrote an output");
                 std::vector<double> now(std::max<int64_t>(slots, 1));
-                epc_contact_get_state(contacts[i], now.data(), slots);
+                CALL(epc_contact_get_state)(contacts[i], now.data(), slots);
                 FUZZ_CHECK(same_bits(now.data(), before[i].data(), slots * sizeof(double)),
                            "a failed update changed the handle's state");
             }
@@ -449,7 +374,7 @@ void run(fuzz::Input& in) {
         const std::vector<double> state_before = state, force_before = force, stiff_before = stiffness,
                                   cradius_before = cradius, tforce_before = tforce, torque_before = torque;
         const std::vector<int32_t> branch_before = branch;
-        const int32_t bs = epc_batch_update(law, &b);
+        const int32_t bs = CALL(epc_batch_update)(law, &b);
         int32_t expected = EPC_OK;
         for (int64_t i = 0; i < n && expected == EPC_OK; ++i)
             expected = status[i] != EPC_OK ? status[i] : bad_state[i] ? EPC_ERR_INVALID_STATE : EPC_OK;
@@ -469,12 +394,12 @@ void run(fuzz::Input& in) {
                 if (config.effects & EPC_EFFECT_ROLLING)
                     FUZZ_CHECK(same_bits(&torque[3 * i], out[i].rolling, 3 * sizeof(double)), "M_r differs");
                 std::vector<double> now(std::max<int64_t>(slots, 1));
-                epc_contact_get_state(contacts[i], now.data(), slots);
+                CALL(epc_contact_get_state)(contacts[i], now.data(), slots);
                 for (int64_t k = 0; k < slots; ++k)
                     FUZZ_CHECK(same_bits(&now[k], &slot(i, k), sizeof(double)), "handle and batch states differ");
                 previous[i] = overlap_in[i];
                 if (k1[i]) { // K1 tolerated: both paths back to a fresh contact
-                    epc_contact_reset(contacts[i]);
+                    CALL(epc_contact_reset)(contacts[i]);
                     for (int64_t k = 0; k < slots; ++k) slot(i, k) = 0.0;
                 }
             }
@@ -491,7 +416,7 @@ void run(fuzz::Input& in) {
                        "a failed batch wrote an output");
             // Back to a common state: handles as before the step, batch arrays from the handles.
             for (int64_t i = 0; i < n; ++i) {
-                FUZZ_CHECK(epc_contact_set_state(contacts[i], before[i].data(), slots) == EPC_OK, "roll back");
+                FUZZ_CHECK(CALL(epc_contact_set_state)(contacts[i], before[i].data(), slots) == EPC_OK, "roll back");
                 for (int64_t k = 0; k < slots; ++k) slot(i, k) = before[i][k];
             }
         }
@@ -501,7 +426,7 @@ void run(fuzz::Input& in) {
     if (in.chance(24)) {
         epc_law_scales sc{};
         sc.struct_size = sizeof sc;
-        epc_law_scales_get(law, radius[0], &sc);
+        CALL(epc_law_scales_get)(law, radius[0], &sc);
         // Any velocity, valid or hostile: since the K3 fix an impact that cannot end (a force that underflows, an
         // overdamped creep) stops after 100 contact times, and a step finer than contact time / 1e6 is refused.
         const double v = in.positive(1e-3, 1e2);
@@ -512,7 +437,7 @@ void run(fuzz::Input& in) {
         r.struct_size = sizeof r;
         r.restitution = -7;
         if (trace) std::fprintf(stderr, "  impact: R %.17g m %.17g v %.17g dt %.17g (t_H %.17g)\n", radius[0], m, v, dt, tH);
-        const int32_t s = std::isfinite(tH) && tH > 0 ? epc_normal_impact(law, radius[0], m, v, dt, &r) : EPC_OK;
+        const int32_t s = std::isfinite(tH) && tH > 0 ? CALL(epc_normal_impact)(law, radius[0], m, v, dt, &r) : EPC_OK;
         if (s == EPC_OK && std::isfinite(tH) && tH > 0) {
             // e <= 1 only with the library's own time step: an explicit dt (chosen here from the Hertz duration) can
             // be beyond the stability limit of a stiffer law (a linear spring on R* = 1e30 m), and Verlet then
@@ -526,13 +451,16 @@ void run(fuzz::Input& in) {
         }
     }
 
-    for (auto& c : contacts) epc_contact_destroy(&c);
-    epc_law_destroy(&law);
+    for (auto& c : contacts) CALL(epc_contact_destroy)(&c);
+    CALL(epc_law_destroy)(&law);
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    fuzz::context_printer() = print_context;
+    fuzz::report_at_exit("capi");
+    ++fuzz::inputs();
     fuzz::Input in(data, size);
     run(in);
     return 0;

@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
-# Fuzzes the C ABI with libFuzzer (issue 10): configures a clang build of the library with
-# -fsanitize=fuzzer-no-link,address,undefined, builds tests/fuzz/epc_fuzz_capi only, and runs it.
+# Fuzzes the C ABI with libFuzzer: configures a clang build of the library with
+# -fsanitize=fuzzer-no-link,address,undefined, builds the harnesses of tests/fuzz only, and runs each in turn:
+# epc_fuzz_capi for SECONDS, then epc_fuzz_sequence, epc_fuzz_differential and epc_fuzz_scene for
+# EPC_FUZZ_HARNESS_SECONDS each (CI: 60 + 3 x 40 s). Long campaigns over all cores: tests/fuzz/campaign.sh.
 #   tests/fuzz/run_fuzz.sh [SECONDS]      default $EPC_FUZZ_SECONDS or 60 (CI); e.g. 3600 on demand
 # Environment: EPC_FUZZ_BUILD_DIR (default build-fuzz), EPC_FUZZ_JOBS (parallel fuzzing processes, default 1),
-# EPC_FUZZ_SEED (default a fixed seed; 0 = random).
+# EPC_FUZZ_SEED (default a fixed seed; 0 = random), EPC_FUZZ_HARNESS_SECONDS (default 40),
+# EPC_FUZZ_HARNESSES (default "capi sequence differential scene"), EPC_FUZZ_BUILD_ONLY=1 (build, do not run).
 # New interesting inputs go to $EPC_FUZZ_BUILD_DIR/corpus (not committed). A crash input is written to
 # $EPC_FUZZ_BUILD_DIR/artifacts/: copy it to tests/fuzz/regressions/ so ctest fuzz.regressions replays it.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${EPC_FUZZ_BUILD_DIR:-$root/build-fuzz}
 seconds=${1:-${EPC_FUZZ_SECONDS:-60}}
+harness_seconds=${EPC_FUZZ_HARNESS_SECONDS:-40}
+read -r -a harnesses <<< "${EPC_FUZZ_HARNESSES:-capi sequence differential scene}"
 jobs=${EPC_FUZZ_JOBS:-1}
 # A fixed seed by default, so that the bounded CI run explores the same inputs every time (a failure there is
 # reproducible); EPC_FUZZ_SEED=0 lets libFuzzer pick one, as a longer run on demand should.
@@ -25,24 +30,36 @@ for d in "$root"/tests/*/; do
   [ "$name" = fuzz ] || skip+=("$name")
 done
 skip_list=$(IFS=';'; echo "${skip[*]}")
-flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g"
+# EPC_NO_FLATTEN: inlining left to the compiler under instrumentation, as in the sanitizer builds (batch.hpp says why).
+flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -DEPC_NO_FLATTEN"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DEPC_FUZZ_ENGINE=ON \
   -DEPC_BUILD_FORTRAN=OFF -DEPC_BUILD_EXAMPLES=OFF -DEPC_BUILD_CLI=OFF -DEPC_SKIP_TEST_DIRS="$skip_list" >/dev/null
-cmake --build "$build" --target epc_fuzz_capi -j"$(nproc)"
+targets=()
+for h in "${harnesses[@]}"; do targets+=("epc_fuzz_$h"); done
+cmake --build "$build" --target "${targets[@]}" -j"$(nproc)"
+[ "${EPC_FUZZ_BUILD_ONLY:-0}" = 1 ] && exit 0
 
-mkdir -p "$build/corpus" "$build/artifacts"
-echo "run_fuzz: fuzzing for ${seconds}s with $jobs process(es)"
 parallel=()
 [ "$jobs" -gt 1 ] && parallel=(-jobs="$jobs" -workers="$jobs")
 status=0
-ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  "$build/tests/fuzz/epc_fuzz_capi" -max_total_time="$seconds" -seed="$seed" -timeout=300 -rss_limit_mb=2048 \
-  -print_final_stats=1 "${parallel[@]}" -artifact_prefix="$build/artifacts/" \
-  "$build/corpus" "$root/tests/fuzz/corpus" "$root/tests/fuzz/regressions" || status=$?
-if [ "$status" -ne 0 ]; then
-  echo "run_fuzz: FAILED (status $status). Crash inputs:" >&2
-  ls -l "$build/artifacts/" >&2
-  echo "Copy them to tests/fuzz/regressions/ (ctest fuzz.regressions replays them) and report the bug." >&2
-fi
+for h in "${harnesses[@]}"; do
+  # capi keeps its historical directories (corpus/, regressions/); the others have corpora/<name>, regressions/<name>.
+  if [ "$h" = capi ]; then
+    work="$build/corpus" seeds=("$root/tests/fuzz/corpus" "$root/tests/fuzz/regressions") time=$seconds
+  else
+    work="$build/corpus-$h" seeds=("$root/tests/fuzz/corpora/$h" "$root/tests/fuzz/regressions/$h") time=$harness_seconds
+  fi
+  mkdir -p "$work" "$build/artifacts/$h"
+  echo "run_fuzz: $h for ${time}s with $jobs process(es)"
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    "$build/tests/fuzz/epc_fuzz_$h" -max_total_time="$time" -seed="$seed" -timeout=300 -rss_limit_mb=2048 \
+    -print_final_stats=1 "${parallel[@]}" -artifact_prefix="$build/artifacts/$h/" "$work" "${seeds[@]}" || status=$?
+  if [ "$status" -ne 0 ]; then
+    echo "run_fuzz: $h FAILED (status $status). Crash inputs:" >&2
+    ls -l "$build/artifacts/$h/" >&2
+    echo "Copy them to tests/fuzz/regressions/ (ctest fuzz.*regressions replays them) and report the bug." >&2
+    break
+  fi
+done
 exit "$status"
