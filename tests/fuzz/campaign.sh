@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # A fuzzing campaign (not a CI step): every harness of tests/fuzz in turn, for MINUTES in all (split evenly), on
 # CORES processes each (default: all cores), at low priority (nice) so a shared machine keeps its other work;
-# then what the campaign learned is merged into the committed corpora (libFuzzer -merge=1 adds only the inputs
-# that bring new coverage, so the corpora stay minimal), and a report is printed and written to
+# then what the campaign learned is merged into tests/fuzz/campaign-corpus/<harness>/ (committed; libFuzzer -merge=1
+# -use_counters=0 adds only the inputs that reach new edges, so it stays small), and a report is printed and written to
 # build-fuzz/campaign/report.txt: per harness the inputs run, the C ABI calls made (each harness counts its own,
 # harness.hpp), calls per hour, coverage (libFuzzer's edge count "cov" and feature count "ft") and findings.
 #   bash tests/fuzz/campaign.sh MINUTES [CORES]
@@ -27,7 +27,11 @@ report="$out/report.txt"
   printf '%-13s %12s %14s %14s %8s %8s %9s\n' harness inputs calls calls/hour cov ft findings
 } > "$report"
 for h in "${harnesses[@]}"; do
-  if [ "$h" = capi ]; then committed="$root/tests/fuzz/corpus"; else committed="$root/tests/fuzz/corpora/$h"; fi
+  # Seeds: the CI corpus of the harness and the campaign corpus, which collects what campaigns learn. The latter is
+  # kept in the repository but replayed by no ctest (hundreds of inputs: the ASan and valgrind steps would pay).
+  if [ "$h" = capi ]; then seeds="$root/tests/fuzz/corpus"; else seeds="$root/tests/fuzz/corpora/$h"; fi
+  committed="$root/tests/fuzz/campaign-corpus/$h"
+  mkdir -p "$committed"
   work="$out/corpus-$h" logs="$out/logs-$h" artifacts="$out/artifacts/$h"
   mkdir -p "$work" "$logs" "$artifacts"
   rm -f "$logs"/*.log
@@ -36,9 +40,10 @@ for h in "${harnesses[@]}"; do
   (cd "$logs" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 nice -n 10 \
     "$build/tests/fuzz/epc_fuzz_$h" -max_total_time="$seconds" -seed=0 -timeout=300 -rss_limit_mb=2048 \
       -print_final_stats=1 -jobs="$cores" -workers="$cores" -artifact_prefix="$artifacts/" \
-      "$work" "$committed" >/dev/null 2>&1)
-  # Merge into the committed corpus (additive: only inputs with new coverage).
-  "$build/tests/fuzz/epc_fuzz_$h" -merge=1 "$committed" "$work" > "$logs/merge.txt" 2>&1
+      "$work" "$committed" "$seeds" >/dev/null 2>&1)
+  # Merge into the committed corpus: additive (only inputs that reach edges it does not), and by edges alone
+  # (-use_counters=0): with libFuzzer's hit-count features every campaign would add thousands of files.
+  "$build/tests/fuzz/epc_fuzz_$h" -merge=1 -use_counters=0 "$committed" "$work" > "$logs/merge.txt" 2>&1
   calls=0 inputs=0 cov=0 ft=0
   for log in "$logs"/fuzz-*.log; do
     [ -f "$log" ] || continue
@@ -54,4 +59,4 @@ for h in "${harnesses[@]}"; do
   grep -h 'MERGE-OUTER: [0-9]* new files' "$logs/merge.txt" | sed "s/^/campaign: $h merge: /" >> "$report"
 done
 cat "$report"
-echo "campaign: findings (if any) are in $out/artifacts/; the corpora under tests/fuzz/ grew by the merge (git status)"
+echo "campaign: findings (if any) are in $out/artifacts/; tests/fuzz/campaign-corpus/ grew by the merge (git status)"

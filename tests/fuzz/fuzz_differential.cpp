@@ -264,10 +264,4 @@ void run(FuzzedDataProvider& p) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    fuzz::report_at_exit("differential");
-    ++fuzz::inputs();
-    FuzzedDataProvider p(data, size);
-    run(p);
-    return 0;
-}
+FUZZ_PROVIDER_ENTRY("differential", run)

@@ -50,6 +50,16 @@ inline void (*&context_printer())() {
     static void (*print)() = nullptr;
     return print;
 }
+// The libFuzzer entry point of a FuzzedDataProvider harness whose input is run by `run(FuzzedDataProvider&)`.
+#define FUZZ_PROVIDER_ENTRY(harness, run)                                        \
+    extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {   \
+        ::fuzz::report_at_exit(harness);                                         \
+        ++::fuzz::inputs();                                                      \
+        FuzzedDataProvider provider(data, size);                                 \
+        run(provider);                                                           \
+        return 0;                                                                \
+    }
+
 [[noreturn]] inline void violated(const char* what, const char* file, int line) {
     std::fprintf(stderr, "fuzz invariant violated at %s:%d: %s\n  last library message: %s\n", file, line, what,
                  epc_last_error());

@@ -1,10 +1,11 @@
-# The thread rules of epcontact.h ("Threads") under many threads at once, over the public C header. Label "capi";
+# The thread rules of epcontact.h ("Threads") under many threads at once, over the public C header. Label "stress"
+# (not "capi": valgrind, which serialises threads, would spend minutes on them; the ASan step checks their memory);
 # tests/sanitize.sh tsan builds only this folder (and tests/support) under ThreadSanitizer and runs it there too.
 find_package(Threads REQUIRED)
 add_executable(epc_thread_tests test_threads.cpp)
 target_link_libraries(epc_thread_tests PRIVATE epc_scenario GTest::gtest_main Threads::Threads)
 target_compile_options(epc_thread_tests PRIVATE -Wall -Wextra)
-gtest_discover_tests(epc_thread_tests PROPERTIES LABELS "capi" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(epc_thread_tests PROPERTIES LABELS "stress" DISCOVERY_TIMEOUT 60)
 
 # Under ThreadSanitizer (tests/sanitize.sh tsan sets EPC_TSAN_PYTHON=ON) the Python extension is built here as well,
 # from python/ext against the instrumented shared library (the wheel links the static one; the code is the same, and
