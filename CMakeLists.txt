@@ -44,6 +44,11 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(capi)
+# The documentation ships with the headers, laid out as in the repository (share/doc/epcontact/README.md,
+# share/doc/epcontact/docs/*.md), so the header's and the README's pointers to docs/ resolve in an install.
+file(GLOB EPC_DOCS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${EPC_DOCS} DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 
 if(EPC_BUILD_TESTS)
   enable_testing()

@@ -30,6 +30,10 @@ if(EPC_BUILD_CLI)
   set_target_properties(epcontact_cli PROPERTIES OUTPUT_NAME epcontact)
   target_link_libraries(epcontact_cli PRIVATE epcontact CLI11::CLI11)
   target_compile_options(epcontact_cli PRIVATE -Wall -Wextra)
+  # An installed tree runs wherever it is unpacked, without LD_LIBRARY_PATH: the CLI finds libepcontact.so.<ABI>
+  # relative to itself ($ORIGIN/../lib for the default layout).
+  file(RELATIVE_PATH _epc_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+  set_target_properties(epcontact_cli PROPERTIES INSTALL_RPATH "$ORIGIN/${_epc_bin_to_lib}")
   install(TARGETS epcontact_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 

@@ -1,5 +1,7 @@
-# cmake -P script: install, then build and run downstream projects against the installed tree.
+# cmake -P script: install, then run the installed CLI and build and run downstream projects against the installed
+# tree, none of them with LD_LIBRARY_PATH; then move the tree and run the CLI again (its RPATH is relative).
 file(REMOVE_RECURSE ${WORK_DIR})
+unset(ENV{LD_LIBRARY_PATH})
 set(prefix ${WORK_DIR}/prefix)
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -9,6 +11,19 @@ function(run)
   endif()
 endfunction()
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+# 0. The installed CLI lists the laws; the documentation is installed next to the headers' pointers.
+function(check_cli tree)
+  execute_process(COMMAND ${tree}/bin/epcontact laws RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "rathbone" OR NOT out MATCHES "fem_table")
+    message(FATAL_ERROR "${tree}/bin/epcontact laws failed (${rc}):\n${out}\n${err}")
+  endif()
+endfunction()
+check_cli(${prefix})
+foreach(doc README.md docs/bad_input.md docs/physics.md)
+  if(NOT EXISTS ${prefix}/share/doc/epcontact/${doc})
+    message(FATAL_ERROR "${doc} is not installed in share/doc/epcontact")
+  endif()
+endforeach()
 # 1. CMake package, shared and static.
 foreach(kind shared static)
   run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/cmake-${kind} -DCMAKE_PREFIX_PATH=${prefix} -DLINK_KIND=${kind})
@@ -29,4 +44,13 @@ separate_arguments(flags UNIX_COMMAND "${flags}")
 get_filename_component(libdir ${pc_dir} DIRECTORY)
 run(${C_COMPILER} -std=c99 -o ${WORK_DIR}/downstream_pkgconfig ${SOURCE_DIR}/downstream.c ${flags} -lm -Wl,-rpath,${libdir})
 run(${WORK_DIR}/downstream_pkgconfig)
-message("install.downstream: find_package (shared, static) and pkg-config builds ran")
+# 3. The tree moved elsewhere still runs: nothing in it names the prefix it was installed to.
+file(RENAME ${prefix} ${WORK_DIR}/moved)
+check_cli(${WORK_DIR}/moved)
+# ... and so does a C program built against it with the same relative RPATH, the way a user ships one.
+file(RELATIVE_PATH libdir_in_tree ${prefix} ${libdir})
+string(REPLACE "${prefix}" "${WORK_DIR}/moved" moved_flags "${flags}")
+run(${C_COMPILER} -std=c99 -o ${WORK_DIR}/moved/bin/downstream ${SOURCE_DIR}/downstream.c ${moved_flags} -lm
+    "-Wl,-rpath,$ORIGIN/../${libdir_in_tree}")
+run(${WORK_DIR}/moved/bin/downstream)
+message("install.downstream: installed CLI (in place and moved), find_package (shared, static) and pkg-config builds ran")
