@@ -1,12 +1,12 @@
 // Sphere–wall normal impact integrated with velocity Verlet against Thornton's closed-form restitution
-// (spec "Thornton (1997)", derived by energy balance): with x = (δ_max − δ_y)/δ_y,
+// (docs/physics.md "thornton", derived by energy balance): with x = (δ_max − δ_y)/δ_y,
 // (V_i/V_y)² = 1 + 2.5x + (15/8)x² and e² = (1 + 1.5x)² / (√(1+x) (V_i/V_y)²).
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
-#include <utility>
 
 #include "reference.hpp"
 
@@ -39,7 +39,7 @@ struct Impact : ::testing::Test {
 
 TEST_F(Impact, ClosedFormOracleIsSelfConsistent) {
     EXPECT_NEAR(thornton_restitution(1.0), 1.0, 1e-15);
-    // Large-V_i asymptote e ≈ 1.185 (V_y/V_i)^{1/4} (spec).
+    // Large-V_i asymptote e ≈ 1.185 (V_y/V_i)^{1/4} (docs/physics.md "thornton").
     EXPECT_NEAR(thornton_restitution(1e6) / (1.185 * std::pow(1e-6, 0.25)), 1.0, 2e-3);
 }
 
@@ -75,14 +75,43 @@ TEST_F(Impact, HalvingTheTimeStepConvergesTheRestitution) {
     EXPECT_NEAR(e4, thornton_restitution(10.0), 0.005);
 }
 
-// K3 (issue 10): impacts that cannot end stop after 100 contact times, in milliseconds, with
-// EPC_ERR_NO_CONVERGENCE; a given step finer than contact time / 1e6 is refused up front.
-TEST_F(Impact, ImpactsThatCannotEndStopQuickly) {
-    auto timed = [](auto&& call) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const int32_t s = call();
-        return std::make_pair(s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    };
+// An impact that cannot end stops after a bounded amount of work: the library reports the steps it took in its
+// EPC_ERR_NO_CONVERGENCE message, and they are checked against the documented caps (100 contact times of the
+// longer time scale, never more than 10^7 steps); a given step finer than contact time / 10^6 is refused before any
+// step is taken. The bound is on work counted by the library, not on wall-clock time (which valgrind stretches).
+namespace {
+
+struct StepReport {
+    long long steps = 0;
+    double step = 0, contact_times = 0, time_scale = 0;
+};
+
+// "... had not ended after N steps of DT s (X contact times of T s)"
+StepReport parse_step_report(const std::string& message) {
+    StepReport r;
+    const auto at = message.find("had not ended after ");
+    EXPECT_NE(at, std::string::npos) << message;
+    if (at == std::string::npos) return r;
+    const int n = std::sscanf(message.c_str() + at, "had not ended after %lld steps of %lg s (%lg contact times of %lg s)",
+                              &r.steps, &r.step, &r.contact_times, &r.time_scale);
+    EXPECT_EQ(n, 4) << message;
+    return r;
+}
+
+constexpr long long absolute_step_cap = 10000000;  // docs/bad_input.md, EPC_ERR_NO_CONVERGENCE
+constexpr double contact_time_cap = 100.0;
+
+void expect_bounded_work(const StepReport& r) {
+    EXPECT_GT(r.steps, 0);
+    EXPECT_LE(r.steps, absolute_step_cap);
+    // The steps span at most 100 contact times, rounded up to a whole step (and never fewer than 1000 steps).
+    const double span = static_cast<double>(r.steps) * r.step;
+    EXPECT_LE(span, std::max(contact_time_cap * r.time_scale + r.step, 1000 * r.step) * (1 + 1e-12));
+}
+
+}  // namespace
+
+TEST_F(Impact, ImpactsThatCannotEndStopAfterBoundedWork) {
     epc_impact_result r{};
     r.struct_size = sizeof r;
     r.restitution = -7;
@@ -93,20 +122,33 @@ TEST_F(Impact, ImpactsThatCannotEndStopQuickly) {
     epc_law* raw = nullptr;
     ASSERT_EQ(epc_law_create(&c, &raw), EPC_OK);
     ref::LawPtr damped(raw);
-    auto [s1, t1] = timed([&] { return epc_normal_impact(damped.get(), R, mass, 1.0, 0.0, &r); });
-    EXPECT_EQ(s1, EPC_ERR_NO_CONVERGENCE) << epc_last_error();
-    EXPECT_NE(std::string(epc_last_error()).find("contact times"), std::string::npos) << epc_last_error();
-    EXPECT_LT(t1, 1.0);
+    EXPECT_EQ(epc_normal_impact(damped.get(), R, mass, 1.0, 0.0, &r), EPC_ERR_NO_CONVERGENCE) << epc_last_error();
+    const StepReport overdamped = parse_step_report(epc_last_error());
+    expect_bounded_work(overdamped);
+    // At the automatic step (the shorter time scale / 2000), 100 of the longer: for Hertz the two scales are the
+    // contact time t_H = 2.94 δ_max/v (Johnson 1985, Sect. 11.4) and π√(m*/k) = π√(8/15) δ_max/v, with the stiffness
+    // k = (15/8) m* v²/δ_max² at the Hertz maximum (from ½ m* v² = (2/5) k_H δ_max^{5/2}), so the impact stops after
+    // 100 · 2000 · 2.94/(π√(8/15)) ≈ 2.56·10^5 steps.
+    EXPECT_GE(overdamped.contact_times, contact_time_cap * (1 - 1e-9));  // rounded up to a whole step
+    EXPECT_LE(overdamped.contact_times, contact_time_cap + 1.001 * overdamped.step / overdamped.time_scale);
+    const double expected_steps = contact_time_cap * 2000 * 2.94 / (M_PI * std::sqrt(8.0 / 15.0));
+    EXPECT_NEAR(static_cast<double>(overdamped.steps), expected_steps, 0.01 * expected_steps);
     // A velocity so small that the force underflows: the contact never pushes back.
-    auto [s2, t2] = timed([&] { return epc_normal_impact(law.get(), R, mass, 1e-300, 0.0, &r); });
-    EXPECT_EQ(s2, EPC_ERR_NO_CONVERGENCE) << epc_last_error();
-    EXPECT_LT(t2, 1.0);
+    EXPECT_EQ(epc_normal_impact(law.get(), R, mass, 1e-300, 0.0, &r), EPC_ERR_NO_CONVERGENCE) << epc_last_error();
+    expect_bounded_work(parse_step_report(epc_last_error()));
     EXPECT_EQ(r.restitution, -7.0);
-    // A step finer than contact time / 1e6 is refused, naming the step; 1e5 steps per contact time still run.
-    const double dt = impact(0.5 * vy).time_step;  // contact time / 2000
-    auto [s3, t3] = timed([&] { return epc_normal_impact(law.get(), R, mass, 0.5 * vy, dt / 1000, &r); });
-    EXPECT_EQ(s3, EPC_ERR_INVALID_ARGUMENT) << epc_last_error();
+    EXPECT_EQ(r.steps, 0);
+    // A step finer than contact time / 1e6 is refused up front, naming the step, and leaves the result untouched;
+    // 1e5 steps per contact time still run, and report the steps they took.
+    const epc_impact_result automatic = impact(0.5 * vy);  // contact time / 2000
+    const double dt = automatic.time_step;
+    EXPECT_EQ(epc_normal_impact(law.get(), R, mass, 0.5 * vy, dt / 1000, &r), EPC_ERR_INVALID_ARGUMENT)
+        << epc_last_error();
     EXPECT_NE(std::string(epc_last_error()).find("time_step = "), std::string::npos) << epc_last_error();
-    EXPECT_LT(t3, 0.1);
-    EXPECT_NEAR(impact(0.5 * vy, dt / 50).restitution, 1.0, 1e-4);
+    EXPECT_EQ(r.steps, 0);
+    const epc_impact_result fine = impact(0.5 * vy, dt / 50);
+    EXPECT_NEAR(fine.restitution, 1.0, 1e-4);
+    // The contact lasts the same time at both steps: 50 times the steps, within a step or two.
+    EXPECT_NEAR(static_cast<double>(fine.steps), 50.0 * static_cast<double>(automatic.steps), 100.0);
+    EXPECT_NEAR(fine.contact_time, fine.steps * fine.time_step, 1e-9 * fine.contact_time);
 }

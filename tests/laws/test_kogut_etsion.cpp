@@ -44,16 +44,25 @@ TEST_F(KogutEtsionCase, PublishedFitsInsideTheirRanges) {
 }
 
 TEST_F(KogutEtsionCase, UpwardJumpsSwitchWhereThePiecesCross) {
-    // Raw jumps at the published switches: +3.0 % at 1, +1.7 % at 6, +7.9 % at 110 (ν = 0.3).
+    // The published pieces switched at x = 1, 6 and 110 would jump upwards there (+3.0 %, +1.7 %, +7.9 % at
+    // ν = 0.3); the law instead keeps the lower piece until the pieces cross, so at each published switch it
+    // follows the piece below, and the piece above is that jump higher.
     const double h = H / py;
-    EXPECT_NEAR(1.03 - 1, 0.030, 1e-12);
-    EXPECT_NEAR(1.40 * std::pow(6.0, 1.263) / (1.03 * std::pow(6.0, 1.425)) - 1, 0.0168, 1e-4);
-    EXPECT_NEAR(3 * h * 110 / (1.40 * std::pow(110.0, 1.263)) - 1, 0.079, 1e-3);
-    // Crossings: x^{1.5} = 1.03 x^{1.425}; 1.03 x^{1.425} = 1.40 x^{1.263}; 1.40 x^{1.263} = 3 h x.
+    auto hertz = [](double x) { return std::pow(x, 1.5); };
+    auto fit_1_6 = [](double x) { return 1.03 * std::pow(x, 1.425); };
+    auto fit_6_110 = [](double x) { return 1.40 * std::pow(x, 1.263); };
+    auto plastic = [h](double x) { return 3 * h * x; };
+    const struct { double x; double (*below)(double); double (*above)(double); double jump; } switches[] = {
+        {1.0, +hertz, +fit_1_6, 0.030}, {6.0, +fit_1_6, +fit_6_110, 0.0168}, {110.0, +fit_6_110, nullptr, 0.079}};
+    for (const auto& s : switches) {
+        const double x = s.x * (1 + 1e-9);  // just past the published switch
+        const double above = s.above ? s.above(x) : plastic(x);
+        EXPECT_NEAR(normalised(x), s.below(x), 1e-12 * s.below(x)) << s.x;
+        EXPECT_NEAR(above / normalised(x) - 1, s.jump, 1e-3) << s.x;
+    }
+    // Crossings: x^{1.5} = 1.03 x^{1.425}; 1.03 x^{1.425} = 1.40 x^{1.263}; 1.40 x^{1.263} = 3 h x
+    // (x ≈ 1.483, 6.649 and 147.0 at ν = 0.3); the law follows the lower piece on each side of each.
     const double x1 = std::pow(1.03, 1 / 0.075), x2 = std::pow(1.40 / 1.03, 1 / 0.162), x3 = std::pow(3 * h / 1.40, 1 / 0.263);
-    EXPECT_NEAR(x1, 1.483, 1e-3);
-    EXPECT_NEAR(x2, 6.649, 1e-3);
-    EXPECT_NEAR(x3, 147.0, 0.1);
     EXPECT_NEAR(normalised(0.99 * x1), std::pow(0.99 * x1, 1.5), 1e-12 * normalised(x1));
     EXPECT_NEAR(normalised(1.01 * x1), 1.03 * std::pow(1.01 * x1, 1.425), 1e-12 * normalised(x1));
     EXPECT_NEAR(normalised(0.99 * x2), 1.03 * std::pow(0.99 * x2, 1.425), 1e-12 * normalised(x2));

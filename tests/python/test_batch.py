@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import epcontact as ec
-from conftest import LAW_NAMES, RADIUS, bits, make_law, yield_overlap
+from conftest import RADIUS, bits, make_law, yield_overlap
 
 
 def _path(law, count, steps, seed):
@@ -246,15 +246,6 @@ def test_gil_is_released_during_the_batch():
     assert during > 0
 
 
-# Known: Thornton records (δ_max > 0, F_max = 0) once k δ^{3/2} underflows (δ ≲ 1e-222 m) and then rejects that
-# state (EPC_ERR_INVALID_STATE, "both must be finite, >= 0, and zero together"). Reported to the lead; the mark is
-# not strict, so the test starts to count as passing as soon as core/ is fixed.
-UNDERFLOW_BUG = {"thornton"}
-
-
-@pytest.mark.parametrize("law_name", [
-    pytest.param(n, marks=pytest.mark.xfail(reason="core: state after an underflowing force is rejected", strict=False))
-    if n in UNDERFLOW_BUG else n for n in LAW_NAMES])
 def test_state_after_an_underflowing_force_is_accepted(law_name):
     # A state the library wrote must pass its own validation on the next call, also at overlaps so small that
     # the Hertz force k δ^{3/2} underflows to 0 (hypothesis found this with δ = 1.9e-216 δ_y).
@@ -264,4 +255,9 @@ def test_state_after_an_underflowing_force_is_accepted(law_name):
         law.batch_update(np.array([d]), RADIUS, state, force)
         assert force[0] >= 0.0
         law.batch_update(np.array([d]), RADIUS, state, force)
-        ec.Contact(law, RADIUS).state = state[0]  # set_state validates like the batch does
+        contact = ec.Contact(law, RADIUS)
+        contact.state = state[0]  # set_state validates like the batch does, and raises if it rejects the state
+        np.testing.assert_array_equal(contact.state, state[0])
+        # ... and the contact carries on from it exactly as the batch does.
+        law.batch_update(np.array([2 * d]), RADIUS, state, force)
+        assert contact.update(2 * d).force == force[0]
