@@ -52,4 +52,7 @@ struct Law {
 std::vector<double> parse_path(const std::string& text, double yield_overlap);
 std::vector<double> parse_list(const std::string& text, const std::string& flag);
 
+// `epcontact compare` (compare.cpp): every law along one path, with its error against fem_table; CSV on stdout.
+void compare(const PairOptions& pair, const std::string& path_text, int points_per_segment);
+
 }  // namespace epcontact::cli

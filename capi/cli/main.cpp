@@ -1,4 +1,4 @@
-// epcontact laws | curve | restitution — see README "Command line".
+// epcontact laws | curve | restitution | compare — see README "Command line".
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -107,11 +107,24 @@ int main(int argc, char** argv) {
     impact_cmd->add_option("--velocities", velocities, "impact velocities, m/s, comma separated")->required();
     impact_cmd->add_option("--time-step", time_step, "s; 0 = t_Hertz/2000 at each velocity")->capture_default_str();
 
+    PairOptions compare_pair;
+    std::string compare_path = "0,5dy,0,20dy,0,50dy,0,100dy,0";
+    int compare_points = 20;
+    auto* compare_cmd = app.add_subcommand(
+        "compare", "every law's force along one path, and its error against fem_table (our FEM); CSV on stdout");
+    compare_pair.add_to(*compare_cmd);
+    compare_cmd->remove_option(compare_cmd->get_option("--law"));
+    compare_cmd->remove_option(compare_cmd->get_option("--parameters"));  // law-specific: each law's defaults
+    compare_cmd->add_option("--path", compare_path, "turning points, m or multiples of the yield overlap (suffix dy)")
+        ->capture_default_str();
+    compare_cmd->add_option("--points-per-segment", compare_points, "points per path segment")->capture_default_str();
+
     try {
         app.parse(argc, argv);
         if (app.got_subcommand("laws")) list_laws();
         if (curve_cmd->parsed()) curve(curve_pair, path, points);
         if (impact_cmd->parsed()) restitution(impact_pair, density, velocities, time_step);
+        if (compare_cmd->parsed()) compare(compare_pair, compare_path, compare_points);
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
     } catch (const UsageError& e) {

@@ -1,6 +1,6 @@
 """The `epcontact` command line: stable forms, CSV output, and one-line errors naming the flag and value.
 
-Expected values come from the spec's closed forms (Hertz, Eq. 2, Thornton's plastic line), written here."""
+Expected values come from the closed forms of docs/physics.md (Hertz, Eq. 2, Thornton's plastic line), written here."""
 import csv
 import io
 import math
@@ -96,3 +96,84 @@ def test_errors_name_the_flag_and_value():
         assert p.returncode != 0, args
         line = p.stderr.strip().splitlines()
         assert len(line) >= 1 and word in p.stderr, (args, p.stderr)
+
+
+# `compare` on the material of the held-out FEM case r200_nu30 (E/σ_y = 200, ν = 0.3; not in fem_table's table).
+FEM_CASE = ["--youngs-modulus", "200e9", "--poisson-ratio", "0.3", "--yield-stress", "1e9", "--radius", "0.001"]
+
+
+def compare_table(*extra):
+    out = run("compare", *FEM_CASE, *extra).stdout
+    lines = out.splitlines()
+    data = [line for line in lines if not line.startswith("#")]
+    errors = {}
+    for line in lines:
+        if line.startswith("# ") and line.count(",") == 2 and not line.startswith("# law,"):
+            name, rms, worst = line[2:].split(",")
+            errors[name] = (float(rms), float(worst))
+    return rows("\n".join(data)), errors
+
+
+def fem_virgin_curve(tag="r200_nu30"):
+    """(overlap, force) of the FEM case's virgin loading, in path order (rows that set a new maximum)."""
+    path = os.path.join(os.environ["EPC_FEM_DATA"], f"{tag}.csv")
+    with open(path, encoding="utf-8") as f:
+        table = rows("".join(line for line in f if not line.startswith("#")))
+    overlap = [float(r["overlap_m"]) for r in table]
+    force = [float(r["force_N"]) for r in table]
+    keep, top = [], 0.0
+    for d, fo in zip(overlap, force):
+        if d > top:
+            keep.append((d, fo))
+            top = d
+    return keep
+
+
+def test_compare_prints_every_law_along_the_path():
+    table, errors = compare_table()
+    names = [r["name"] for r in rows(run("laws").stdout)]
+    assert list(table[0].keys()) == ["overlap_m"] + [f"{n}_N" for n in names]
+    assert set(errors) == set(names) - {"fem_table"}
+    # The default path 0 → 5 → 0 → 20 → 0 → 50 → 0 → 100 → 0 δ_y, 20 points per segment; Hertz in closed form.
+    e_star = 200e9 / (1 - 0.3**2)
+    p_y = 1.295 * math.exp(0.736 * 0.3) * 1e9
+    d_y = 1e-3 * (math.pi * p_y / (2 * e_star)) ** 2
+    overlaps = [float(r["overlap_m"]) for r in table]
+    assert len(table) == 1 + 8 * 20
+    assert math.isclose(max(overlaps), 100 * d_y, rel_tol=1e-12)
+    for r in table:
+        d = float(r["overlap_m"])
+        assert math.isclose(float(r["hertz_N"]), 4 / 3 * e_star * math.sqrt(1e-3) * d**1.5, rel_tol=1e-12)
+
+
+def test_compare_reference_is_the_fem_and_the_errors_are_its():
+    table, errors = compare_table()
+    # fem_table's virgin loading against the raw FEM of this held-out case, interpolated linearly between its
+    # points: within the 3 % the FEM's element-crossing sawtooth allows (docs/physics.md, "Our FEM").
+    fem = fem_virgin_curve()
+    top = 0.0
+    for r in table:
+        d = float(r["overlap_m"])
+        if d <= top or d < fem[0][0] or d > fem[-1][0]:
+            continue
+        top = d
+        i = next(k for k in range(1, len(fem)) if fem[k][0] >= d)
+        (d0, f0), (d1, f1) = fem[i - 1], fem[i]
+        expected = f0 + (f1 - f0) * (d - d0) / (d1 - d0)
+        assert abs(float(r["fem_table_N"]) - expected) <= 0.03 * expected, d
+    # The printed errors are the columns' own RMS and largest difference, in % of fem_table's largest force.
+    ref = [float(r["fem_table_N"]) for r in table]
+    peak = max(ref)
+    for name, (rms, worst) in errors.items():
+        diff = [abs(float(r[f"{name}_N"]) - f) for r, f in zip(table, ref)]
+        assert math.isclose(rms, 100 * math.sqrt(sum(x * x for x in diff) / len(diff)) / peak, abs_tol=6e-4)
+        assert math.isclose(worst, 100 * max(diff) / peak, abs_tol=6e-4)
+    # Both FEM-based laws are within ~3 % of the FEM on this case, so within a few % of each other; Thornton's
+    # linear plastic line is 58–67 % below the FEM at 100 δ_y, the path's peak.
+    assert errors["rathbone"][0] < 3.0 and errors["rathbone"][1] < 6.0
+    assert 55.0 < errors["thornton"][1] < 70.0
+
+
+def test_compare_refuses_a_law_choice():
+    p = run("compare", "--law", "hertz", *FEM_CASE, ok=False)
+    assert p.returncode != 0 and "--law" in p.stderr

@@ -1,4 +1,4 @@
-"""Bad input through the `epcontact` command line (issue 10, docs/bad_input.md): every rejected flag value exits
+"""Bad input through the `epcontact` command line (docs/bad_input.md): every rejected flag value exits
 non-zero with one line on stderr that names the flag or the library parameter and the value; exit code 2 is the
 CLI's own "usage error" (the C library refused a value, or a list did not parse), other non-zero codes are CLI11's
 parse errors (unknown subcommand, non-numeric flag value, value outside a fixed set)."""
@@ -99,3 +99,21 @@ def test_parse_errors_exit_non_zero_with_a_message(args):
     p = run(*args)
     assert p.returncode not in (0, 2), (p.returncode, p.stdout, p.stderr)
     assert p.stderr.strip(), "no message"
+
+
+@pytest.mark.parametrize("extra,words", [
+    (with_flag("--youngs-modulus", "nan"), ["material1.youngs_modulus", "nan"]),
+    (with_flag("--yield-stress", "0"), ["material1.yield_stress", "0"]),   # fem_table, the reference, yields
+    (with_flag("--radius", "-1"), ["--radius"]),
+    ([*STEEL, "--path", "0,2"], ["--path", "overlap", "exceeds"]),
+    ([*STEEL, "--path", "0"], ["--path", "at least two"]),
+    ([*STEEL, "--path", "0,0"], ["--path", "never loads"]),
+    ([*STEEL, "--points-per-segment", "0"], ["--points-per-segment", "0"]),
+])
+def test_compare_arguments_are_rejected(extra, words):
+    p = run("compare", *extra)
+    assert p.returncode == 2, (p.returncode, p.stderr)
+    line = p.stderr.strip()
+    assert line.startswith("epcontact: ") and "\n" not in line, line
+    for w in words:
+        assert w in line, line
