@@ -1,4 +1,4 @@
-# Benchmarks (issues 8 and 9): Google Benchmark binaries over the public C ABI (linked against the shared library,
+# Benchmarks (cost of every law and of the effects): Google Benchmark binaries over the public C ABI (linked against the shared library,
 # as a host links it), and the accuracy-versus-cost report (accuracy_vs_cost.py, README.md in this folder).
 # Joins the build from the top-level CMakeLists.txt:
 #   option(EPC_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)

@@ -1,4 +1,4 @@
-// Issue 8, measured: what each effect combination costs per contact (batched) and in state bytes, side by side in
+// What each effect combination costs per contact (batched) and in state bytes, side by side in
 // one run. Run it with --benchmark_enable_random_interleaving=true and repetitions (the report script does), so the
 // variants' repetitions alternate in time and drifting machine load hits them all alike. Names:
 //   effects/<variant>/<contacts>   bound/<traffic>/<contacts>

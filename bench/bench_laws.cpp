@@ -1,4 +1,4 @@
-// Issue 9, cost side: every law of the catalogue, batched (epc_batch_update, SoA state) and per contact
+// The cost side of accuracy versus cost: every law of the catalogue, batched (epc_batch_update, SoA state) and per contact
 // (epc_contact_update on one handle per contact), in double, on the overlap histories of history.hpp, for several
 // contact counts; plus the bandwidth bound of each law's traffic (bandwidth_bound.hpp). Names:
 //   batch/<law>/<contacts>   handle/<law>/<contacts>   bound/<traffic>/<contacts>   floor/<law>/<contacts>

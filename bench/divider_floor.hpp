@@ -3,8 +3,8 @@
 // branch, no validation and no logic. On x86 cores (and most others) square root and division share one divider
 // unit that is not fully pipelined, so a scalar kernel needing k of them per contact cannot be faster than this
 // pass: the ratio of two laws' floors is a lower bound on the ratio of their scalar kernels (the library's kernels
-// are scalar; so is this pass, by construction). Issue 3 asks rathbone's batch for 1.3 × Hertz; the report puts
-// that target next to the measured ratio of the floors.
+// are scalar; so is this pass, by construction). The cost target for rathbone's batch was 1.3 × Hertz; the report
+// puts that target next to the measured ratio of the floors.
 #pragma once
 
 #include <cstdint>

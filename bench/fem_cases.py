@@ -68,7 +68,7 @@ class FemCase:
         for quantity in ("E", "nu", "sigma_y", "R"):
             if getattr(self, quantity) is None:
                 raise ValueError(f"{path}: header has no {quantity} (any of {', '.join(ALIASES[quantity])})")
-        if self.delta_y is None:  # the project default A_y(nu) (models spec "Yield"), rigid flat: E* = E/(1-nu^2)
+        if self.delta_y is None:  # the project default A_y(nu) (docs/physics.md "Yield"), rigid flat: E* = E/(1-nu^2)
             e_star = self.E / (1.0 - self.nu ** 2)
             p_y = 1.295 * math.exp(0.736 * self.nu) * self.sigma_y
             self.delta_y = self.R * (math.pi * p_y / (2.0 * e_star)) ** 2

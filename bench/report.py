@@ -243,7 +243,7 @@ def _size_table(measurements, laws):
 
 
 def _floor_table(measurements, size, target=1.3):
-    """Issue 3's cost target (rathbone batched ≤ 1.3 × Hertz batched) next to the divider floors (divider_floor.hpp):
+    """The cost target of rathbone (batched ≤ 1.3 × Hertz batched) next to the divider floors (divider_floor.hpp):
     the time of the square roots and divisions each law's closed form cannot do without, on its own traffic."""
     floors = {law: m for (k, law, n), m in measurements.items() if k == "floor" and n == size and m.samples}
     hb, rb = measurements.get(("batch", "hertz", size)), measurements.get(("batch", "rathbone", size))
@@ -255,7 +255,7 @@ def _floor_table(measurements, size, target=1.3):
         r, low, high = cost_mod.ratio(a.samples, b.samples)
         return f"{r:.2f} [{low:.2f}, {high:.2f}]" if not math.isnan(low) else f"{r:.2f}"
 
-    out = [f"## Divider floor: what the cost target of issue 3 can reach ({size:,} contacts)", "",
+    out = [f"## Divider floor: what a cost target of 1.3 × Hertz can reach ({size:,} contacts)", "",
            "| law | square roots + divisions | floor ns/contact | kernel ns/contact | kernel / floor |",
            "|---|---|---|---|---|"]
     for law, f in sorted(floors.items()):

@@ -13,7 +13,7 @@ ctest --test-dir "$build" -j"$jobs" --output-on-failure --timeout 1200
 # memcheck (tests/sanitize.sh says what each step runs); both gate the run.
 EPC_BUILD_DIR="$build" bash tests/sanitize.sh asan valgrind
 # A bounded libFuzzer run over the C ABI (60 s, fixed seed: reproducible), gating like the rest: since the magnitude
-# bounds and the impact step cap of issue 10 it draws the full double range and came back clean run after run
+# bounds on every input and the cap on impact steps (docs/bad_input.md) it draws the full double range and came back clean run after run
 # (tests/fuzz/README.md). A failure is a new bug: its input lands in build-fuzz/artifacts/ (copy it to
 # tests/fuzz/regressions/, which the ctest fuzz.regressions above replays from then on).
 EPC_BUILD_DIR="$build" bash tests/sanitize.sh fuzz

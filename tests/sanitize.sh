@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Memory and undefined-behaviour checks (issue 10), about 10 minutes on 2 cores:
+# Memory and undefined-behaviour checks, about 10 minutes on 2 cores:
 #   asan      the whole test suite built with EPC_SANITIZE=ON (AddressSanitizer + UndefinedBehaviorSanitizer,
 #             -fno-sanitize-recover=all) in its own build directory, run by ctest, less the labels that cannot run
 #             under ASan (python: the extension would load into an uninstrumented interpreter; fem, peer, lammps:

@@ -1,7 +1,7 @@
 /*
  * epc_linked_reference — runs the scene of examples/user_subroutine with a user routine that calls epcontact
  * directly (linked, no dlopen, no function table, no Fortran), then
- *   1. checks the physics against closed forms of the models spec (sphere on a rigid wall, Thornton 1997):
+ *   1. checks the physics against closed forms of docs/physics.md (sphere on a rigid wall, Thornton 1997):
  *      elastic impacts (V_i ≤ V_y) rebound with e = 1 and reach the Hertz overlap (15 m V²/(16 E* √R))^{2/5};
  *      plastic ones reach δ_max = δ_y (1 + x) and rebound with e² = (1 + 1.5x)² / (√(1+x) (V_i/V_y)²), where
  *      (V_i/V_y)² = 1 + 2.5x + (15/8)x² and V_y = √(π⁵ R³ p_y⁵ / (30 m E*⁴)), p_y = 1.295 e^{0.736ν} σ_y;

@@ -1,4 +1,4 @@
-# Smoke tests of the benchmarks (issues 8, 9), label `bench`. They never assert a timing:
+# Smoke tests of the benchmarks (law cost, effect cost), label `bench`. They never assert a timing:
 #   bench.laws_smoke, bench.effects_smoke  each benchmark binary runs for milliseconds; its JSON output must name
 #                                          every law of the catalogue (every effect variant) with sane counters
 #   bench.report_tools                     the report's FEM reader, residual overlap, restitution energies and ratio

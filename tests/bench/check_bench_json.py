@@ -68,7 +68,7 @@ def check_laws(entries, catalogue):
                        f"{name}: history does not mix branches: {[b[k] for k in ('f_sep', 'f_pla', 'f_unl', 'f_rel')]}")
             bound = f"bound/r2_s{state_size}_w1/{CONTACTS}"
             expect(bound in entries and not entries[bound].get("error_occurred"), f"{name}: no {bound}")
-    # The divider floors of issue 3's cost target: Hertz's one square root; rathbone's two and one division
+    # The divider floors (what rathbone's closed form cannot do without): Hertz's one square root; rathbone's two and one division
     # (bench/divider_floor.cpp argues the counts), each on its law's own traffic.
     for law, roots, divisions, slots in (("hertz", 1, 0, 0), ("rathbone", 2, 1, 3)):
         name = f"floor/{law}/{CONTACTS}"

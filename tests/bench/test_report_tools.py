@@ -1,4 +1,4 @@
-"""The report's tools against closed forms, through the compiled laws (models spec: Hertz, Thornton and its
+"""The report's tools against closed forms, through the compiled laws (docs/physics.md: Hertz, Thornton and its
 restitution oracle). A synthetic "FEM" case is written from the closed form, so a law that is that closed form must
 show zero error, and the energy-based restitution must match the oracle."""
 import math

@@ -1,4 +1,4 @@
-// Independent reference formulas for the tests, written from the spec (../shared/spec/models.md), not from core/.
+// Independent reference formulas for the tests, written from docs/physics.md, not from core/.
 // They share no code with the library on purpose.
 #pragma once
 
@@ -37,7 +37,7 @@ inline double thornton_loading(double Es, double py, double R, double d) {
     if (d <= dy) return hertz_force(Es, R, d);
     return hertz_force(Es, R, dy) + M_PI * py * R * (d - dy);
 }
-// Thornton's residual overlap after unloading from (δ_max, F_max), spec "Thornton (1997)".
+// Thornton's residual overlap after unloading from (δ_max, F_max), docs/physics.md "thornton".
 inline double thornton_residual_overlap(double Es, double R, double dmax, double fmax) {
     const double k = 4.0 / 3.0 * Es * std::sqrt(R);
     const double r_un = R * k * std::pow(dmax, 1.5) / fmax;

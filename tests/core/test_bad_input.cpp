@@ -147,7 +147,7 @@ TEST_F(ThorntonContact, ImpossibleStatesAreRejected) {
     expect_error(epc_contact_get_state(contact.get(), small, 1), EPC_ERR_CAPACITY, {"capacity", "1"});
 }
 
-// K9 (issue 10): a stored state no update can produce — an overlap beyond the law range R*, a force above the
+// A stored state no update can produce — an overlap beyond the law range R*, a force above the
 // Hertz force at the stored maximum (an elastic–plastic contact never carries more than the elastic one), an
 // absurd coefficient — is refused, so a forged checkpoint cannot overflow an unloading curve to Inf.
 TEST_F(ThorntonContact, StatesNoUpdateCanProduceAreRejected) {

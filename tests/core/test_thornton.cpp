@@ -1,4 +1,4 @@
-// Thornton (1997) against the spec's formulas: continuity at δ_y and at the turning point, the residual overlap,
+// Thornton (1997) against its published formulas (docs/physics.md "thornton"): continuity at δ_y and at the turning point, the residual overlap,
 // re-loading back onto the virgin curve, and the energy of closed cycles.
 #include <gtest/gtest.h>
 
@@ -30,7 +30,7 @@ TEST_F(ThorntonCase, ScalesMatchEquation2) {
     EXPECT_NEAR(s.yield_overlap, dy, 1e-14 * dy);
     EXPECT_NEAR(s.yield_pressure, 1.295 * std::exp(0.736 * 0.3) * 1e9, 1e-6);
     EXPECT_NEAR(s.yield_force, ref::hertz_force(Es, R, dy), 1e-13 * s.yield_force);
-    // F_y = π³ R*² p_y³ / (6 E*²), spec "Yield" [derived].
+    // F_y = π³ R*² p_y³ / (6 E*²), docs/physics.md "Yield" (derived).
     EXPECT_NEAR(s.yield_force, std::pow(M_PI, 3) * R * R * py * py * py / (6 * Es * Es), 1e-12 * s.yield_force);
 }
 

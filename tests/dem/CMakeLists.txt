@@ -1,4 +1,4 @@
-# DEM validation (issue #3): repeated impacts of two identical spheres on one contact and the sphere-wall
+# DEM validation of the rathbone law: repeated impacts of two identical spheres on one contact and the sphere-wall
 # restitution curve, against held-out FEM energies, the DEM's own energy balance and Thornton's closed form.
 # fem_csv: the FEM CSV reader the law tests use too.
 add_executable(epc_dem_tests dem_support.cpp test_dem_impacts.cpp ${PROJECT_SOURCE_DIR}/tests/laws/fem_csv.cpp)

@@ -2,7 +2,7 @@
 // turned into quasi-static impact energies, a two-body velocity-Verlet DEM driven through the public C ABI only
 // (epc_contact_update on one handle that lives across impacts), and the quasi-static work of a law along an overlap
 // path. Nothing here includes core/: the references are the FEM data, the energy balance, and closed forms written
-// from the spec (Thornton, Hertz).
+// from docs/physics.md (Thornton, Hertz).
 #pragma once
 
 #include <cstdint>
@@ -128,7 +128,7 @@ private:
 // Hertz contact duration 2.868 (m*² / (R* E*² v))^{1/5} (Johnson 1985).
 double hertz_contact_time(double effective_mass, double effective_radius, double effective_modulus, double speed);
 
-// ---- Thornton (1997) in closed form, from the spec (thornton.hpp header comment, Rathbone et al. 2015 Eqs. 1–3) --
+// ---- Thornton (1997) in closed form, from docs/physics.md ("thornton"; Rathbone et al. 2015 Eqs. 1–3) --
 // Given the kinetic energy of each successive impact on one contact: the maximum overlap and restitution.
 struct ThorntonClosedForm {
     double E_star, p_y, R_star, delta_y, F_y;

@@ -1,4 +1,4 @@
-// DEM validation of the Rathbone-type law (issue #3): repeated impacts of two identical spheres on one contact (the
+// DEM validation of the Rathbone-type law: repeated impacts of two identical spheres on one contact (the
 // second impact re-loads the contact the first one deformed) and the restitution-versus-velocity curve of a sphere
 // on a rigid wall, against expectations derived from the HELD-OUT CalculiX cases (core/calibration/fem_data:
 // r200_nu30 = E/σ_y 200, ν 0.3 and r300_nu25 = E/σ_y 300, ν 0.25; role "holdout", not used by the fit), with
@@ -25,7 +25,7 @@
 //    law's own quasi-static curve along the same path (computed on a separate handle, 2·10^5 trapezoid steps per
 //    segment), to 1e-5 of the impact energy.
 //  * Thornton's law integrates in closed form (linear plastic line, Hertzian unloading on R_un, Rathbone et al. 2015
-//    Eqs. 1–3 as written in the spec): the DEM must reproduce its δ_max and e to 1e-4 — a check of the integrator
+//    Eqs. 1–3, docs/physics.md "thornton"): the DEM must reproduce its δ_max and e to 1e-4 — a check of the integrator
 //    independent of the Rathbone law.
 //
 // Tolerances against the FEM (a priori, from the law's held-out errors in core/calibration/README.md: loading

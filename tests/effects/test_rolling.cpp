@@ -39,7 +39,7 @@ TEST(Rolling, ConstantTorqueOpposesRolling) {
 
 // A stored vector almost along the new normal is turned into the tangent plane with its magnitude kept, then
 // capped: (5e-18, 0, 1e300) with n = z becomes (1e300, 0, 0) and then the limit along +x. The rescale ratio
-// |stored| / |projected| = 2e317 overflows, so scaling the projection by it gave Inf·0 = NaN (fuzz k12; the same
+// |stored| / |projected| = 2e317 overflows, so scaling the projection by it gave Inf·0 = NaN (found by the fuzzer; the same
 // rotation serves the tangential spring).
 TEST(Rolling, StoredVectorAlongTheNormalTurnsIntoThePlaneWithoutOverflow) {
     const ref::Pair pair = ref::steel_on_flat();

@@ -1,4 +1,4 @@
-! Independent expected values for the tests, written from the formulas (shared/spec/models.md), not from the
+! Independent expected values for the tests, written from the formulas (docs/physics.md), not from the
 ! library: Hertz, the project-default yield pressure, Thornton's loading line and unloading curve.
 module closed_forms
     use, intrinsic :: iso_fortran_env, only: real64

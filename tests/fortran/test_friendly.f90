@@ -302,7 +302,7 @@ program test_friendly
         end do
     end block
 
-    ! ---- impact: Thornton restitution against the energy-balance closed form (models.md) ----
+    ! ---- impact: Thornton restitution against the energy-balance closed form (docs/physics.md) ----
     block
         real(dp) :: mass, vy, vi, x, e_expected
         mass = 1.0e-5_dp

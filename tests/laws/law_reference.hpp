@@ -1,4 +1,4 @@
-// Independent reference formulas for the comparison-set laws, written from the spec (../shared/spec/models.md) and
+// Independent reference formulas for the comparison-set laws, written from docs/physics.md and
 // the law headers' stated choices — not from core/ (no core header is included; only the public C header).
 #pragma once
 
@@ -12,7 +12,7 @@
 
 namespace lawref {
 
-// ---- pair properties (spec "Conventions", "Yield") ----
+// ---- pair properties (docs/physics.md "Conventions", "Yield") ----
 struct Body {
     double E, nu, sy;
 };

@@ -10,11 +10,11 @@ differences); epcontact runs through its own command-line tool (EPCONTACT_CLI), 
 Cases: two identical spheres ("pair") and a sphere on a plane wall of the same material ("wall"; for us a second
 sphere of radius 1e6 m, the largest the library accepts, so E* is the pair's and R*, m* are the sphere's to 1e-9).
   - LIGGGHTS hooke/hysteresis vs our luding, with δ_max below and far above δ* (where LIGGGHTS's reading, which our
-    law follows, differs from a literal reading of the spec): restitution, δ_max, and the force at every step.
+    law follows, differs from a literal reading of Luding's sentence, docs/physics.md "luding"): restitution, δ_max, and the force at every step.
   - LIGGGHTS thornton_ning (surface energy 0) vs our thornton: thornton_ning unloads on R* instead of Thornton's R_un
     (README), so only LOADING is compared with our law (δ_max, F_max, the force along loading, the plastic slope
     π p_y R*); each restitution is compared with the closed form of what that code implements (the harness's
-    thornton_ning_liggghts_restitution, the spec's Thornton 1997 form), and the ratio of the two restitutions with
+    thornton_ning_liggghts_restitution, the Thornton 1997 form), and the ratio of the two restitutions with
     the ratio of those closed forms.
 Tolerances (relative) and why (measured values in brackets, 2000 LIGGGHTS steps per contact):
   - luding e, δ_max: 1e-8. Same law, same integrator (velocity Verlet), same dt: only rounding and where the first
@@ -25,7 +25,7 @@ Tolerances (relative) and why (measured values in brackets, 2000 LIGGGHTS steps 
     thornton_ning integrates dF = 2E* a dδ explicitly with a at the step's end (first order in dt, ~1000 steps to
     the maximum), so its elastic part runs ahead of the closed form by O(dδ/δ_y) [≤ 7.9e-4, 6.8e-4, 1.5e-6].
   - plastic slope π p_y R*: 1e-9 for both (a constant increment is integrated exactly) [≤ 3.2e-15, 1.0e-12].
-  - restitution: ours vs the spec's Thornton (1997) closed form 1e-5 [≤ 5.6e-8]; LIGGGHTS vs the closed form of its
+  - restitution: ours vs the Thornton (1997) closed form 1e-5 [≤ 5.6e-8]; LIGGGHTS vs the closed form of its
     R*-unloading 2e-3 (first order; its README measures 0.03-0.07 %) [≤ 4.4e-4]; and the ratio LIGGGHTS/ours vs the
     ratio of the two closed forms 3e-3 [≤ 4e-4]. The brief's 1 % is met with a wide margin.
 Exit code 77 (ctest SKIP_RETURN_CODE) when LIGGGHTS is not installed.

@@ -74,7 +74,7 @@ def yield_overlap(law: ec.Law, radius: float = RADIUS) -> float:
 
 
 def hertz_modulus(m1: ec.Material, m2: ec.Material | None = None) -> float:
-    """E* from 1/E* = (1−ν1²)/E1 + (1−ν2²)/E2 (models.md, Conventions); a rigid flat adds nothing."""
+    """E* from 1/E* = (1−ν1²)/E1 + (1−ν2²)/E2 (docs/physics.md "Conventions"); a rigid flat adds nothing."""
     c = (1 - m1.poisson_ratio ** 2) / m1.youngs_modulus
     if m2 is not None:
         c += (1 - m2.poisson_ratio ** 2) / m2.youngs_modulus
@@ -82,7 +82,7 @@ def hertz_modulus(m1: ec.Material, m2: ec.Material | None = None) -> float:
 
 
 def default_yield_pressure(m: ec.Material) -> float:
-    """p_y = 1.295 exp(0.736 ν) σ_y, the project default (models.md, Yield)."""
+    """p_y = 1.295 exp(0.736 ν) σ_y, the project default (docs/physics.md "Yield")."""
     return 1.295 * math.exp(0.736 * m.poisson_ratio) * m.yield_stress
 
 

@@ -1,4 +1,4 @@
-"""The per-contact handle against closed forms of models.md (independent of the library's code)."""
+"""The per-contact handle against closed forms of docs/physics.md (independent of the library's code)."""
 from __future__ import annotations
 
 import gc
@@ -65,7 +65,7 @@ def test_thornton_yield_plastic_and_unloading():
     assert contact.state == pytest.approx([d_max, f_max], rel=1e-13)
     assert law.state_slot_names == ("max_overlap_m", "max_force_N")
 
-    # Unloading on Hertz with R_un = R* k δ_max^{3/2} / F_max, from δ_min = δ_max − (F_max/k_un)^{2/3} [seed Eq. 3].
+    # Unloading on Hertz with R_un = R* k δ_max^{3/2} / F_max, from δ_min = δ_max − (F_max/k_un)^{2/3} (Rathbone et al. 2015, Eq. 3).
     r_un = RADIUS * k * d_max ** 1.5 / f_max
     k_un = 4 / 3 * e_star * math.sqrt(r_un)
     d_min = d_max - (f_max / k_un) ** (2 / 3)
@@ -80,7 +80,7 @@ def test_thornton_yield_plastic_and_unloading():
 
 
 def _thornton_oracle(law, radius, mass, velocity):
-    """Restitution and δ_max of a Thornton impact, by energy balance (models.md, "Restitution", [derived]):
+    """Restitution and δ_max of a Thornton impact, by energy balance (docs/physics.md "thornton", derived):
     x = (δ_max−δ_y)/δ_y solves (V/V_y)² = 1 + 2.5x + (15/8)x², and e² = (1+1.5x)² / (√(1+x) (V/V_y)²), with the
     yield velocity from ½ m V_y² = ∫0^δy k δ^{3/2} dδ = (2/5) F_y δ_y."""
     s = law.scales(radius)

@@ -1,4 +1,4 @@
-# Stress suites (issue 10): every law of the catalogue under hard cases, through the public C header only.
+# Stress suites: every law of the catalogue under hard cases, through the public C header only.
 #   epc_stress_tests        label "stress":      ranges, yield onset, chattering, random paths, materials, time step,
 #                                                magnitude bounds
 #   epc_entry_point_tests   label "capi":        bad input at every C ABI entry point (light: valgrind runs it too)

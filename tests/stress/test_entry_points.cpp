@@ -1,4 +1,4 @@
-// Bad input at every entry point of the C ABI (issue 10; table in docs/bad_input.md): NaN, Inf, negative, zero,
+// Bad input at every entry point of the C ABI (table in docs/bad_input.md): NaN, Inf, negative, zero,
 // NULL, mismatched sizes and wrong struct sizes each give their specific status, a message that names the
 // parameter (and its value where it has one), and leave every output and state untouched.
 // Laws come from the catalogue, so a new law is held to the same rules without an edit here.

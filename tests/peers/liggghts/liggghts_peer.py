@@ -66,7 +66,7 @@ def liggghts_available():
 
 
 # ---------------------------------------------------------------------------------------------
-# effective properties and closed forms (our conventions, spec "Conventions")
+# effective properties and closed forms (our conventions, docs/physics.md "Conventions")
 # ---------------------------------------------------------------------------------------------
 def sphere_mass(params):
     return params["density"] * 4.0 / 3.0 * math.pi * params["radius"] ** 3
@@ -98,7 +98,7 @@ def hertz_contact_time(E_star, R_star, m_star, v):
 
 
 def thornton_yield(E_star, R_star, m_star, p_y):
-    """delta_y, F_y, a_y, V_y (spec 'Yield' / 'Thornton')."""
+    """delta_y, F_y, a_y, V_y (docs/physics.md 'Yield' / 'thornton')."""
     delta_y = R_star * (math.pi * p_y / (2.0 * E_star)) ** 2
     F_y = 4.0 / 3.0 * E_star * math.sqrt(R_star) * delta_y ** 1.5
     a_y = math.sqrt(R_star * delta_y)
@@ -115,7 +115,7 @@ def thornton_x_from_ratio(ratio):
 
 
 def thornton_restitution(ratio):
-    """Thornton (1997) closed form (spec): e^2 = (1+1.5x)^2 / (sqrt(1+x) (V_i/V_y)^2); e = 1 below yield."""
+    """Thornton (1997) closed form (docs/physics.md "thornton"): e^2 = (1+1.5x)^2 / (sqrt(1+x) (V_i/V_y)^2); e = 1 below yield."""
     if ratio <= 1.0:
         return 1.0
     x = thornton_x_from_ratio(ratio)

@@ -26,7 +26,7 @@ import liggghts_peer as lp  # noqa: E402
 # Aluminium-like sphere, the material the cases use (SI units)
 NU = 0.3
 SIGMA_Y = 200e6
-A_Y = 1.295 * math.exp(0.736 * NU)  # project default A_y(nu) (spec "Yield")
+A_Y = 1.295 * math.exp(0.736 * NU)  # project default A_y(nu) (docs/physics.md "Yield")
 BASE = {"radius": 1e-3, "density": 2700.0, "youngs_modulus": 7e10, "poisson_ratio": NU}
 P_Y = A_Y * SIGMA_Y
 
