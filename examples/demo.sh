@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The main job (README "Set-up"): installs what it needs, builds epcontact, and prints force–overlap curves and
-# restitution tables for a steel-like and a microcrystalline-cellulose-like material (plots once Python is built).
+# restitution tables for a steel-like and a microcrystalline-cellulose-like material, then the figures: every law
+# against our FEM (force–overlap through load, unload and re-load; restitution against impact velocity) and the
+# accuracy-versus-cost Pareto plot (PNGs in demo-output/, once the Python wheel is built).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/install-deps.sh >/dev/null
@@ -11,12 +13,13 @@ cli="$build/capi/epcontact"
 out=${EPC_DEMO_OUT:-demo-output}
 mkdir -p "$out"
 
-# Representative values, not a calibrated material: a hardened steel and a microcrystalline-cellulose-like
-# excipient (E ~ 8 GPa and E/sigma_y ~ 130 are typical magnitudes for MCC compacts/particles).
-steel=(--youngs-modulus 210e9 --poisson-ratio 0.3 --yield-stress 1.0e9 --radius 5e-3)
+# Representative values, not a calibrated material: a hardened steel (E/sigma_y = 200, nu = 0.3: exactly one of
+# our FEM cases) and a microcrystalline-cellulose-like excipient (E ~ 8 GPa and E/sigma_y ~ 130 are typical
+# magnitudes for MCC compacts/particles; no FEM case there). python/src/epcontact/demo.py uses the same values.
+steel=(--youngs-modulus 210e9 --poisson-ratio 0.3 --yield-stress 1.05e9 --radius 5e-3)
 mcc=(--youngs-modulus 8e9 --poisson-ratio 0.3 --yield-stress 60e6 --radius 50e-6)
 steel_density=7850
-mcc_density=1500
+mcc_density=1560
 
 "$cli" laws
 for material in steel mcc; do
@@ -52,7 +55,8 @@ if ! "$venv/bin/python" -c "import epcontact" 2>/dev/null; then
   "$venv/bin/pip" install -q --no-index --no-deps "$build"/demo-wheel/epcontact-*.whl
 fi
 echo
-echo "figures:"
-"$venv/bin/python" -m epcontact.plot "$out"
+echo "figures (errors as printed in them):"
+"$venv/bin/python" -m epcontact.plot "$out" --fem-data core/calibration/fem_data \
+  --cost-report bench/results/accuracy_vs_cost.md
 echo
 echo "CSV files written to $out/"

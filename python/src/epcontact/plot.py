@@ -2,7 +2,7 @@
 coefficient of restitution versus impact velocity. Every force and every impact comes from the C library; this
 module only walks the overlap path and draws.
 
-``python -m epcontact.plot OUT_DIR`` writes the demo figures (see demo.py).
+``python -m epcontact.plot OUT_DIR [--fem-data DIR] [--cost-report FILE]`` writes the demo figures (see demo.py).
 """
 from __future__ import annotations
 
@@ -139,9 +139,14 @@ def sphere_mass(density: float, radius: float) -> float:
 
 
 if __name__ == "__main__":
-    import sys
+    import argparse
 
     from .demo import demo
 
-    for written in demo(sys.argv[1] if len(sys.argv) > 1 else "epcontact-demo"):
+    parser = argparse.ArgumentParser(prog="python -m epcontact.plot", description="writes the demo figures")
+    parser.add_argument("out_dir", nargs="?", default="epcontact-demo")
+    parser.add_argument("--fem-data", help="core/calibration/fem_data of the source tree (the FEM reference)")
+    parser.add_argument("--cost-report", help="bench/results/accuracy_vs_cost.md (the Pareto plot)")
+    args = parser.parse_args()
+    for written in demo(args.out_dir, args.fem_data, args.cost_report, log=print):
         print(written)
