@@ -42,6 +42,11 @@ for material in steel mcc; do
     echo "restitution:"
     column -t -s, "$out/restitution_${material}_${law}.csv"
   done
+  echo
+  echo "== $material: every law against fem_table (our FEM, interpolated) on 0 -> 5 -> 0 -> 20 -> 0 -> 50 -> 0 -> 100 -> 0 dy =="
+  "$cli" compare "${flags[@]}" > "$out/compare_${material}.csv"
+  grep '^# ' "$out/compare_${material}.csv" | grep -v '^# [a-z_]*,[^,]*,[^,]*$' | sed 's/^# //'
+  grep '^# [a-z_]*,[^,]*,[^,]*$' "$out/compare_${material}.csv" | sed 's/^# //' | column -t -s,
 done
 # Plots: the Python package (a wheel of the same compiled library) in a venv of the build tree.
 venv="$build/demo-venv"

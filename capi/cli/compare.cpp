@@ -94,7 +94,7 @@ void compare(const PairOptions& pair, const std::string& path_text, int points_p
         for (const auto& c : columns) std::printf(",%.17g", c->force[p]);
         std::printf("\n");
     }
-    std::printf("# error against fem_table along the path, %% of its largest force (%.6g N)\n", peak);
+    std::printf("# error against fem_table along the path in %% of its largest force (%.6g N)\n", peak);
     std::printf("# law,rms_error_percent,max_error_percent\n");
     for (const auto& c : columns) {
         if (c->name == reference_law) continue;

@@ -317,7 +317,7 @@ def demo(out_dir: PathLike = "epcontact-demo", fem_dir: Optional[PathLike] = Non
     written: List[Path] = []
     for key, m in DEMO_MATERIALS.items():
         ref = _reference(m, fem_dir)
-        log(f"{key}: reference {ref.label.splitlines()[0]}")
+        log(f"{key}: reference {' '.join(ref.label.split())}")
         judged = names if ref.fem is not None else [n for n in names if n != REFERENCE_LAW]
         written.append(out / f"{key}_force_overlap.png")
         _force_overlap_figure(key, m, ref, judged, written[-1], log)
