@@ -4,6 +4,7 @@ add_library(epcontact_core OBJECT
   src/law_setup.cpp
   src/laws.cpp
   src/batch.cpp
+  src/contact.cpp
   src/impact.cpp
   src/scene.cpp
 )

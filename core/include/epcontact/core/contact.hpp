@@ -1,0 +1,87 @@
+// One contact with its own history: what the C ABI's epc_contact handle holds. The update runs the same
+// Composite<Law, Effects, Rolling>::update as the batch (batch.hpp), on a copy of the stored state that is written
+// back only if every check passed and the law returned, so a rejected call leaves the contact untouched.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+
+#include "epcontact/core/batch.hpp"
+#include "epcontact/core/composite.hpp"
+#include "epcontact/core/laws.hpp"
+#include "epcontact/core/response.hpp"
+
+namespace epcontact {
+
+template <class... Laws>
+constexpr int max_state_size_of(LawList<Laws...>) {
+    return std::max({0, Laws::state_size...});
+}
+// The largest state: the largest law's slots plus every effect's.
+constexpr int max_state_size = max_state_size_of(AllLaws{}) + TangentialSpring::state_size +
+                               RollingResistance<rolling_epsd>::state_size;
+
+class Contact {
+public:
+    // Checks R* and m* (the magnitude bounds of input_bounds.hpp); `law` must outlive the contact.
+    Contact(const AnyLaw& law, double effective_radius, double effective_mass);
+
+    // The normal law alone: refused (unsupported) for a law created with effects, whose inputs it lacks.
+    NormalResponse update(double overlap) {
+        if (law_->effects != 0) fail_effects_need_inputs();
+        check_contact_inputs(*law_, overlap, effective_radius_, 0);
+        ContactInput in;
+        in.overlap = overlap;
+        in.effective_radius = effective_radius_;
+        return update_checked(in, [](auto, const ContactInput&) {}).normal;
+    }
+
+    // With the effects' inputs; in.effective_radius and in.effective_mass are the contact's own.
+    ContactOutput update(ContactInput in) {
+        in.effective_radius = effective_radius_;
+        in.effective_mass = effective_mass_;
+        check_contact_inputs(*law_, in.overlap, effective_radius_, 0);
+        return update_checked(in, [](auto composite, const ContactInput& checked) {
+            check_effect_inputs<decltype(composite)>(checked, 0);
+        });
+    }
+
+    Branch branch() const noexcept { return branch_; }
+    void reset() noexcept {
+        state_.fill(0.0);
+        branch_ = Branch::separated;
+    }
+    std::int64_t state_size() const noexcept { return state_size_; }
+    // Copies the state out; capacity must hold state_size() doubles.
+    void get_state(double* state, std::int64_t capacity) const;
+    // Replaces the state after checking it as the batch checks a stored state (count must be state_size()).
+    void set_state(const double* state, std::int64_t count);
+
+private:
+    [[noreturn]] void fail_effects_need_inputs() const;
+
+    // Checks with check(Composite{}, in), then updates a copy of the state and stores it back.
+    template <class Check>
+    ContactOutput update_checked(const ContactInput& in, Check&& check) {
+        return visit_composite(*law_, [&](auto composite, const auto& p) {
+            using C = decltype(composite);
+            check(composite, in);
+            typename C::State s{};
+            std::copy_n(state_.begin(), C::state_size, s.begin());
+            const ContactOutput r = C::update(p, law_->effect_parameters, in, s);
+            std::copy_n(s.begin(), C::state_size, state_.begin());
+            branch_ = r.normal.branch;
+            return r;
+        });
+    }
+
+    const AnyLaw* law_;
+    double effective_radius_;
+    double effective_mass_;
+    std::int64_t state_size_;
+    std::array<double, max_state_size> state_{};
+    Branch branch_ = Branch::separated;
+};
+
+}  // namespace epcontact
