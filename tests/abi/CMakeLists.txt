@@ -56,8 +56,11 @@ add_test(NAME abi.compliance_detects_breaks
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/abi_guard_selftest.sh
           ${CMAKE_CURRENT_SOURCE_DIR}/baseline/epcontact-abi${EPC_ABI_VERSION}.dump
           ${CMAKE_CURRENT_BINARY_DIR}/compliance_selftest)
+# ---- the hand-written mirrors of the header (ctypes in tests/python and bench, the dlopen Fortran module) ----------
+add_test(NAME abi.mirrors COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mirrors.py ${PROJECT_SOURCE_DIR}
+         $<TARGET_FILE:epcontact>)
 set_tests_properties(abi.api_table abi.table_markers abi.exports abi.soname abi.c99_header abi.compliance
-                     abi.compliance_detects_breaks PROPERTIES LABELS "abi" TIMEOUT 120)
+                     abi.compliance_detects_breaks abi.mirrors PROPERTIES LABELS "abi" TIMEOUT 120)
 if(EPC_SANITIZE)
   # A sanitized library has another register allocation and an ASan runtime that abi-dumper cannot load: its dump
   # says nothing about the release ABI, which the ordinary build checks.
