@@ -12,3 +12,10 @@ target_compile_options(epc_core_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(epc_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 # They test the C ABI as much as the core: label every test of this folder capi too.
 set_property(DIRECTORY APPEND PROPERTY LABELS capi)
+
+# A law defined only in a test, run through the core's generic parts (dispatch, composite, state rules, batch
+# kernel): what adding a law takes. Links the core's objects directly, as it uses C++ types.
+add_executable(epc_law_registry_tests test_law_registry.cpp)
+target_link_libraries(epc_law_registry_tests PRIVATE epcontact_core GTest::gtest_main)
+target_compile_options(epc_law_registry_tests PRIVATE -Wall -Wextra ${EPC_KERNEL_OPTIONS})
+gtest_discover_tests(epc_law_registry_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

@@ -52,83 +52,97 @@ struct BatchView {
 
 std::string indexed(const char* array, std::int64_t i);
 
-// The acceptance tests of check_contact_inputs and check_effect_inputs without their messages. Written with & so
-// that the batch's first validation pass has no data-dependent branches: a valid batch (the normal case) costs one
-// read of its inputs; only an invalid one is scanned again, contact by contact, for the message.
-// The same rules as the slow path below, in the same order of precedence (only the message differs): R* in
-// [min_radius, max_radius] (input_bounds.hpp), the overlap finite and within the law's range.
-inline bool contact_inputs_valid(const AnyLaw& law, double overlap, double effective_radius) noexcept {
-    return bounds::in_range(effective_radius, bounds::min_radius, bounds::max_radius) & std::isfinite(overlap) &
-           !(overlap > law.max_overlap_ratio * effective_radius);
-}
-
-inline bool increments_valid(const Vec3& v) noexcept {
-    return bounds::within(v.x(), bounds::max_increment) & bounds::within(v.y(), bounds::max_increment) &
-           bounds::within(v.z(), bounds::max_increment);
-}
-
-template <class C>
-bool effect_inputs_valid(const ContactInput& in) noexcept {
-    bool valid = true;
-    if constexpr (C::has_damping)
-        valid &= (in.effective_mass > 0.0) & (in.effective_mass <= bounds::max_mass) &
-                 bounds::within(in.overlap_rate, bounds::max_speed);
-    if constexpr (C::has_tangential || C::has_rolling) {
-        const double norm = in.normal.norm();
-        valid &= std::isfinite(norm) & (std::fabs(norm - 1.0) <= 1e-6);
+// The input rules, each written once. check(valid, raise) is called for every rule in order of precedence; `raise`
+// throws the rule's message and is only called by the throwing checks below, after the fast test has failed. The
+// fast tests are combined with & so that the batch's first validation pass has no data-dependent branches: a valid
+// batch (the normal case) costs one read of its inputs; only an invalid one is scanned again, contact by contact,
+// for the message.
+struct FastCheck {
+    template <class Raise>
+    bool operator()(bool valid, Raise&&) const noexcept {
+        return valid;
     }
-    if constexpr (C::has_tangential) valid &= increments_valid(in.tangential_increment);
-    if constexpr (C::has_rolling) valid &= increments_valid(in.rotation_increment);
-    return valid;
-}
+};
+struct ThrowingCheck {
+    template <class Raise>
+    bool operator()(bool valid, Raise&& raise) const {
+        if (!valid) raise();
+        return valid;
+    }
+};
 
-// Checks one contact's overlap and radius; used by every path.
-inline void check_contact_inputs(const AnyLaw& law, double overlap, double effective_radius, std::int64_t i) {
-    if (!(std::isfinite(effective_radius) && effective_radius > 0.0))
-        fail(Status::invalid_argument, indexed("effective_radius", i) + " = " + format_value(effective_radius) +
-                                           ": must be finite and > 0");
-    if (!bounds::in_range(effective_radius, bounds::min_radius, bounds::max_radius))
+// R* in [min_radius, max_radius] (input_bounds.hpp), the overlap finite and within the law's range.
+template <class Check>
+bool contact_input_rules(const AnyLaw& law, double overlap, double effective_radius, std::int64_t i, Check&& check) {
+    bool valid = check(bounds::in_range(effective_radius, bounds::min_radius, bounds::max_radius), [&] {
+        if (!(std::isfinite(effective_radius) && effective_radius > 0.0))
+            fail(Status::invalid_argument, indexed("effective_radius", i) + " = " + format_value(effective_radius) +
+                                               ": must be finite and > 0");
         bounds::fail_range(indexed("effective_radius", i), effective_radius, bounds::min_radius, bounds::max_radius, "m");
-    if (!std::isfinite(overlap))
+    });
+    valid &= check(std::isfinite(overlap), [&] {
         fail(Status::invalid_argument, indexed("overlap", i) + " = " + format_value(overlap) + ": must be finite");
-    if (overlap > law.max_overlap_ratio * effective_radius)
+    });
+    valid &= check(!(overlap > law.max_overlap_ratio * effective_radius), [&] {
         fail(Status::overlap_range, indexed("overlap", i) + " = " + format_value(overlap) +
                                         " m exceeds the law's range " + format_value(law.max_overlap_ratio) +
                                         " * effective_radius = " +
                                         format_value(law.max_overlap_ratio * effective_radius) + " m");
+    });
+    return valid;
 }
 
-// An increment: finite ("is not finite", as before the bounds), then each component within max_increment.
-inline void check_increment(const Vec3& v, const char* name, std::int64_t i, const char* unit) {
-    if (!v.allFinite()) fail(Status::invalid_argument, indexed(name, i) + " is not finite");
-    for (int k = 0; k < 3; ++k)
-        if (!bounds::within(v[k], bounds::max_increment))
-            bounds::fail_magnitude(indexed(name, i) + "[" + std::to_string(k) + "]", v[k], bounds::max_increment, unit);
+// An increment: each component within max_increment (the message says "is not finite" first if it is not).
+template <class Check>
+bool increment_rule(const Vec3& v, const char* name, std::int64_t i, const char* unit, Check&& check) {
+    return check(bounds::within(v.x(), bounds::max_increment) & bounds::within(v.y(), bounds::max_increment) &
+                     bounds::within(v.z(), bounds::max_increment),
+                 [&] {
+                     if (!v.allFinite()) fail(Status::invalid_argument, indexed(name, i) + " is not finite");
+                     for (int k = 0; k < 3; ++k)
+                         if (!bounds::within(v[k], bounds::max_increment))
+                             bounds::fail_magnitude(indexed(name, i) + "[" + std::to_string(k) + "]", v[k],
+                                                    bounds::max_increment, unit);
+                 });
 }
 
-// Checks the inputs of the effects C has: finite rate and mass > 0 (damping), a unit normal and finite increments.
-template <class C>
-void check_effect_inputs(const ContactInput& in, std::int64_t i) {
+// The inputs of the effects C has: finite rate and mass > 0 (damping), a unit normal and bounded increments.
+template <class C, class Check>
+bool effect_input_rules(const ContactInput& in, std::int64_t i, Check&& check) {
+    bool valid = true;
     if constexpr (C::has_damping) {
-        if (!(std::isfinite(in.effective_mass) && in.effective_mass > 0.0))
-            fail(Status::invalid_argument, indexed("effective_mass", i) + " = " + format_value(in.effective_mass) +
-                                               ": must be finite and > 0 for damping");
-        if (!(in.effective_mass <= bounds::max_mass))
+        valid &= check((in.effective_mass > 0.0) & (in.effective_mass <= bounds::max_mass), [&] {
+            if (!(std::isfinite(in.effective_mass) && in.effective_mass > 0.0))
+                fail(Status::invalid_argument, indexed("effective_mass", i) + " = " + format_value(in.effective_mass) +
+                                                   ": must be finite and > 0 for damping");
             bounds::fail_range(indexed("effective_mass", i), in.effective_mass, 0.0, bounds::max_mass, "kg");
-        if (!std::isfinite(in.overlap_rate))
-            fail(Status::invalid_argument,
-                 indexed("overlap_rate", i) + " = " + format_value(in.overlap_rate) + ": must be finite");
-        if (!bounds::within(in.overlap_rate, bounds::max_speed))
+        });
+        valid &= check(bounds::within(in.overlap_rate, bounds::max_speed), [&] {
+            if (!std::isfinite(in.overlap_rate))
+                fail(Status::invalid_argument,
+                     indexed("overlap_rate", i) + " = " + format_value(in.overlap_rate) + ": must be finite");
             bounds::fail_magnitude(indexed("overlap_rate", i), in.overlap_rate, bounds::max_speed, "m/s");
+        });
     }
     if constexpr (C::has_tangential || C::has_rolling) {
         const double norm = in.normal.norm();
-        if (!(std::isfinite(norm) && std::fabs(norm - 1.0) <= 1e-6))
+        valid &= check(std::isfinite(norm) & (std::fabs(norm - 1.0) <= 1e-6), [&] {
             fail(Status::invalid_argument, indexed("normal", i) + " has length " + format_value(norm) +
                                                ": must be a unit vector (within 1e-6)");
+        });
     }
-    if constexpr (C::has_tangential) check_increment(in.tangential_increment, "tangential_increment", i, "m");
-    if constexpr (C::has_rolling) check_increment(in.rotation_increment, "rotation_increment", i, "rad");
+    if constexpr (C::has_tangential) valid &= increment_rule(in.tangential_increment, "tangential_increment", i, "m", check);
+    if constexpr (C::has_rolling) valid &= increment_rule(in.rotation_increment, "rotation_increment", i, "rad", check);
+    return valid;
+}
+
+// Throwing forms, used by every path before it writes anything.
+inline void check_contact_inputs(const AnyLaw& law, double overlap, double effective_radius, std::int64_t i) {
+    contact_input_rules(law, overlap, effective_radius, i, ThrowingCheck{});
+}
+template <class C>
+void check_effect_inputs(const ContactInput& in, std::int64_t i) {
+    effect_input_rules<C>(in, i, ThrowingCheck{});
 }
 
 template <class C>
@@ -161,8 +175,8 @@ void validate_batch(const AnyLaw& law, const Parameters& p, const BatchView& b) 
     for (std::int64_t i = 0; i < b.count; ++i) {
         const ContactInput in = load_input<C>(b, i);
         load_state<C>(b, i, s);
-        valid &= contact_inputs_valid(law, in.overlap, in.effective_radius) & effect_inputs_valid<C>(in) &
-                 C::state_valid(p, in.effective_radius, s);
+        valid &= contact_input_rules(law, in.overlap, in.effective_radius, i, FastCheck{}) &
+                 effect_input_rules<C>(in, i, FastCheck{}) & C::state_valid(p, in.effective_radius, s);
     }
     if (valid) return;
     for (std::int64_t i = 0; i < b.count; ++i) {

@@ -1,9 +1,9 @@
-// A Brake-type law, built from the seed's description of Brake (2012) (Rathbone et al. 2015, Introduction): four
+// A Brake-type law, built from the description of Brake (2012) (Rathbone et al. 2015, Introduction): four
 // regimes — Hertz to δ_y; an elastic–plastic segment of cubic Hermite polynomials between δ_y and the onset of fully
 // plastic loading δ_p that matches force and slope at both ends; fully plastic loading that is linear, "the product
 // of the contact pressure and area", with δ_p related to the hardness H; and elastic unloading of Thornton's form
 // with its own R_un and δ_min depending on the regime the maximum was reached in. Brake's own δ_p, plastic law and
-// unloading constants are NOT available (spec "Brake (2012)"); every choice below is ours, named as such, and
+// unloading constants are NOT available to us (docs/physics.md "brake"); every choice below is ours, named as such, and
 // checked in tests/laws. The law is "brake" because it follows Brake's structure; its constants are not Brake's.
 //
 // In units of δ_y = R*(π p_y/(2E*))² and F_y = (4/3)E*√R* δ_y^{3/2} (x = δ/δ_y, f = F/F_y, h = H/p_y):
@@ -17,7 +17,7 @@
 //   - Fully plastic area a² = 2R*δ, not R*δ: the geometric intersection of the undeformed spheres (truncation),
 //     which is the contact area once elastic sink-in is negligible, and the area of KE's fully plastic branch
 //     F = 2πRωH (FEM-based). With a² = R*δ the line would give half that force and cross Hertz already at 6.8 δ_y.
-//     Written as the spec's F = F_p + (dF/dδ)_p (δ − δ_p): F_p = 2πR*Hδ_p, (dF/dδ)_p = 2πR*H.
+//     Written as F = F_p + (dF/dδ)_p (δ − δ_p): F_p = 2πR*Hδ_p, (dF/dδ)_p = 2πR*H.
 //   - δ_p tied to H through KE's finding that the mean pressure reaches H at 110 critical interferences, with KE's
 //     critical interference built on K H, K = 0.454 + 0.41 ν: δ_p = 110 R* (π K H/(2E*))², i.e.
 //     x_p = 110 (K h)² (110.1 at ν = 0.3): parameter 1, plastic_onset_ratio = δ_p/δ_y (0 → this default).
@@ -26,7 +26,7 @@
 //   - The contact area coefficient a²/(R*δ) goes linearly from 1 (Hertz) at δ_y to 2 (truncation) at δ_p.
 //   - Unloading below the maximum (δ_m, F_m, a_m) [Thornton's form with the regime's own contact radius]:
 //     R_un = 4E* a_m³/(3F_m) and δ_min = δ_m − 3F_m/(4E* a_m) (force continuity), F = (4/3)E*√R_un (δ − δ_min)^{3/2}
-//     (unloading_curve.hpp, n = 3/2). This is the spec's "equivalently 4E*a_max³/(3F_max)" form of Thornton's R_un,
+//     (unloading_curve.hpp, n = 3/2). This is the "equivalently 4E*a_max³/(3F_max)" form of Thornton's R_un,
 //     evaluated with a_m of the regime where δ_m lies: elastic a_m² = R*δ_m gives R_un = R*, δ_min = 0 (Hertz);
 //     fully plastic a_m² = 2R*δ_m gives a larger a_m, so a stiffer unloading (S = 2E* a_m) and a larger residual
 //     overlap than Thornton's. The contact radius is continuous at the turning point (a = a_m there).
@@ -49,18 +49,15 @@
 
 namespace epcontact {
 
-struct Brake {
+struct Brake : MaxOverlapHistory {
+    static constexpr LawId id{5}; // EPC_LAW_BRAKE
     static constexpr const char* name = "brake";
     static constexpr const char* source =
         "Brake-type law after the description of Brake (2012) Int. J. Solids Struct. in Rathbone et al. (2015); "
         "epcontact's constants";
     static constexpr bool closed_form = true;
     static constexpr bool yields = true;
-    static constexpr int state_size = 1;
-    static constexpr std::array<const char*, 1> slot_names{"max_overlap_m"};
     static constexpr std::array<const char*, 2> parameter_names{"hardness_ratio", "plastic_onset_ratio"};
-    using State = std::array<double, state_size>;
-    enum Slot { max_overlap = 0 };
     static constexpr double default_hardness_ratio = 2.8; // H/σ_y
     static constexpr double plastic_onset_in_ke_units = 110.0;
 
@@ -123,13 +120,6 @@ struct Brake {
             previous = s.force;
         }
         return p;
-    }
-
-    static bool state_valid(const Parameters&, double radius, const State& s) noexcept {
-        return max_overlap_valid(s[max_overlap], radius);
-    }
-    static void check_state(const Parameters& p, double radius, const State& s) {
-        if (!state_valid(p, radius, s)) fail_max_overlap_state(name, s[max_overlap], radius);
     }
 
     static NormalResponse loading(const Parameters& p, double effective_radius, double overlap) {

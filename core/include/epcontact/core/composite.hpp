@@ -39,30 +39,43 @@ struct Composite {
 
     static_assert(has_rolling || Rolling == rolling_none, "a rolling model without the rolling effect");
 
-    // The acceptance test of check_state without its messages, for the batch's branch-free validation pass.
-    static bool state_valid(const typename Law::Parameters& p, double radius, const State& s) noexcept {
-        NormalState normal{};
-        for (int k = 0; k < Law::state_size; ++k) normal[k] = s[k];
-        bool valid = Law::state_valid(p, radius, normal);
-        for (int k = Law::state_size; k < state_size; ++k) valid &= std::fabs(s[k]) <= 1e300;
-        if constexpr (has_tangential) valid &= s[tangential_offset + 3] >= 0.0;
-        return valid;
-    }
-
-    static void check_state(const typename Law::Parameters& p, double radius, const State& s) {
-        NormalState normal{};
-        for (int k = 0; k < Law::state_size; ++k) normal[k] = s[k];
-        Law::check_state(p, radius, normal);
+    // The state's rules, each written once: check(valid, message) is called for every rule in order of precedence,
+    // `message` (which builds the invalid_state text) only ever from check_state, after the fast test failed.
+    template <class Check>
+    static bool state_rules(const typename Law::Parameters& p, double radius, const State& s, Check&& check) {
+        bool valid = true;
+        if constexpr (Law::state_size > 0) {
+            NormalState normal{};
+            for (int k = 0; k < Law::state_size; ++k) normal[k] = s[k];
+            valid &= check(Law::state_valid(p, radius, normal), [&] {
+                return std::string(Law::name) + " state " + Law::state_message(p, radius, normal);
+            });
+        }
         // Finite and at most 1e300 in magnitude: updates never store more (the Coulomb and rolling caps bound them by
         // μ F_n and μ_r R* F_n), and rotating or capping a stored vector below that cannot overflow (stable norms).
         for (int k = Law::state_size; k < state_size; ++k)
-            if (!(std::fabs(s[k]) <= 1e300))
-                fail(Status::invalid_state, "state slot " + std::to_string(k) + " (" + slot_name(k) + ") = " +
-                                                format_value(s[k]) + ": effect state must be finite, |value| <= 1e300");
+            valid &= check(std::fabs(s[k]) <= 1e300, [&] {
+                return "state slot " + std::to_string(k) + " (" + slot_name(k) + ") = " + format_value(s[k]) +
+                       ": effect state must be finite, |value| <= 1e300";
+            });
         if constexpr (has_tangential)
-            if (s[tangential_offset + 3] < 0.0)
-                fail(Status::invalid_state, "previous_contact_radius_m = " + format_value(s[tangential_offset + 3]) +
-                                                ": must be >= 0");
+            valid &= check(s[tangential_offset + 3] >= 0.0, [&] {
+                return "previous_contact_radius_m = " + format_value(s[tangential_offset + 3]) + ": must be >= 0";
+            });
+        return valid;
+    }
+
+    // The fast test for the batch's branch-free validation pass: no message is built.
+    static bool state_valid(const typename Law::Parameters& p, double radius, const State& s) noexcept {
+        return state_rules(p, radius, s, [](bool valid, auto&&) { return valid; });
+    }
+
+    // Throws invalid_state with the message of the first rule the state breaks.
+    static void check_state(const typename Law::Parameters& p, double radius, const State& s) {
+        state_rules(p, radius, s, [](bool valid, auto&& message) {
+            if (!valid) fail(Status::invalid_state, message());
+            return valid;
+        });
     }
 
     static ContactOutput update(const typename Law::Parameters& p, const EffectParameters& e, const ContactInput& in,

@@ -34,6 +34,7 @@ inline double hertz_force(double effective_modulus, double radius, double overla
 }
 
 struct Hertz {
+    static constexpr LawId id{1}; // EPC_LAW_HERTZ
     static constexpr const char* name = "hertz";
     static constexpr const char* source = "Hertz (1882); Johnson, Contact Mechanics (1985) Sect. 4.2";
     static constexpr bool closed_form = true;
@@ -49,9 +50,6 @@ struct Hertz {
     };
 
     static Parameters make(const LawSetup& setup) { return Parameters{pair_properties(setup, yields)}; }
-
-    static bool state_valid(const Parameters&, double, const State&) noexcept { return true; }
-    static void check_state(const Parameters&, double, const State&) {}
 
     static NormalResponse update(const Parameters& p, double effective_radius, double overlap, State&) {
         if (!(overlap > 0.0)) return NormalResponse{};

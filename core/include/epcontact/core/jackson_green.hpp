@@ -1,7 +1,7 @@
 // Jackson & Green (2005), J. Tribol., "A finite element study of elasto-plastic hemispherical contact against a
 // rigid flat": an empirical loading fit to FEM of a deformable sphere on a rigid flat; with a choice of two unloading
-// laws from the literature. Equations as in the spec (models.md, "Jackson & Green (2005) loading" and "Unloading
-// laws usable with Jackson–Green"); tags there: [verified] unless marked [unverified] here.
+// laws from the literature. Equations as in docs/physics.md "jackson_green" (loading and the unloading laws usable with it):
+// [verified] against the papers unless marked [unverified] here.
 //
 // Loading, with δ_c the critical interference and x = δ/δ_c:
 //   δ_c = (π C σ_y / (2E'))² R,  P_c = (4/3)(R/E')² (C π σ_y/2)³,  C = 1.295 exp(0.736 ν)
@@ -19,7 +19,7 @@
 // exactly our Hertz law, δ_y and F_y), and λ only enters the non-Hertzian terms through σ_y/E' in B and a/R in H_G.
 // This is exact in the two configurations the literature covers: a sphere on a rigid flat (λ = 1, R = R*) and two
 // identical spheres (λ = 2: each sphere, radius 2R* = R, presses the frictionless symmetry plane with half the
-// approach, spec "Conventions"). For other pairs it interpolates; the fit itself does not cover them. (Using
+// approach, the convention of docs/physics.md). For other pairs it interpolates; the fit itself does not cover them. (Using
 // R = R*, E' = E* for identical steel spheres instead would lower the force by 0.3 % at x = 10 and by 7 % at
 // x = 100, through H_G and B.)
 //
@@ -61,18 +61,15 @@
 
 namespace epcontact {
 
-struct JacksonGreen {
+struct JacksonGreen : MaxOverlapHistory {
+    static constexpr LawId id{4}; // EPC_LAW_JACKSON_GREEN
     static constexpr const char* name = "jackson_green";
     static constexpr const char* source =
         "Jackson & Green (2005) J. Tribol.; unloading: Jackson, Chusoipin & Green (2005) J. Tribol. (default) or "
         "Etsion, Kligerman & Kadin (2005) Int. J. Solids Struct.";
     static constexpr bool closed_form = true;
     static constexpr bool yields = true;
-    static constexpr int state_size = 1;
-    static constexpr std::array<const char*, 1> slot_names{"max_overlap_m"};
     static constexpr std::array<const char*, 1> parameter_names{"unloading_model"};
-    using State = std::array<double, state_size>;
-    enum Slot { max_overlap = 0 };
     enum Unloading { jackson_chusoipin_green = 0, etsion_kligerman_kadin = 1 };
 
     static constexpr double hertz_limit = 1.9;      // δ/δ_c below which the published fit is Hertz
@@ -132,13 +129,6 @@ struct JacksonGreen {
         p.junction = join_fits(hertz_limit, hertz_fit, [&](double x) { return published_fit(p, x); },
                                "jackson_green: Hertz and the fit at 1.9 delta_c");
         return p;
-    }
-
-    static bool state_valid(const Parameters&, double radius, const State& s) noexcept {
-        return max_overlap_valid(s[max_overlap], radius);
-    }
-    static void check_state(const Parameters& p, double radius, const State& s) {
-        if (!state_valid(p, radius, s)) fail_max_overlap_state(name, s[max_overlap], radius);
     }
 
     // The virgin loading curve at δ > 0.

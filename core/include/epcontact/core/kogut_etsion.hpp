@@ -1,5 +1,5 @@
 // Kogut & Etsion (2002), J. Appl. Mech., "Elastic-plastic contact analysis of a sphere and a rigid flat": power-law
-// fits to FEM of the loading, as in the spec (models.md, "Kogut & Etsion (2002) loading fits" [verified, code]):
+// fits to FEM of the loading (docs/physics.md "kogut_etsion"; the fits [verified] against the published code):
 //   x = ω/ω_c,  ω_c = (π K H/(2E))² R,  F_c = (4/3) E √R ω_c^{3/2}
 //   x ≤ 1: Hertz;   1 ≤ x ≤ 6: F/F_c = 1.03 x^{1.425};   6 ≤ x ≤ 110: F/F_c = 1.40 x^{1.263};
 //   x > 110: F = 2π R ω H (fully plastic, the truncated-sphere area 2πRω times the hardness).
@@ -13,12 +13,12 @@
 //     +7.9 % at ν = 0.3, +35 % at ν = 0, −6.8 % at ν = 0.499 (the sign changes at ν = 0.403). Upward jumps switch
 //     where the pieces cross (x = 1.483, x = 6.649, and x = 147 at ν = 0.3, 340 at ν = 0); downward jumps blend
 //     over [110, 110 e^W].
-//   - Contact radius on loading: the Hertzian √(R* δ) (KE's own area fits are not in the spec).
+//   - Contact radius on loading: the Hertzian √(R* δ) (KE's own area fits are not used).
 // Unloading (KE 2002 has none), parameter 0, unloading_model:
 //   0 (default) Etsion, Kligerman & Kadin (2005), same group and the same normalisation by ω_c
 //       (etsion_unloading.hpp, [unverified] constants, with its two stated changes);
 //   1 Thornton-type: Hertz on R_un = R* F_H(δ_m)/F_m from δ_res = δ_m (1 − F_m/F_H(δ_m)), F_H the Hertz force —
-//       Thornton (1997) Eq. 3 with δ_min from force continuity; algebraically the same as the spec's Brake (2015)
+//       Thornton (1997) Eq. 3 with δ_min from force continuity; algebraically the same as Brake's (2015)
 //       unloading [derived]. Needs F_m ≤ F_H(δ_m), which the loading curve guarantees (F/δ^{3/2} non-increasing).
 //   Below a maximum ≤ ω_c the contact never yielded and unloads along Hertz. Re-loading retraces the unloading curve
 //   up to the maximum; the contact opens at δ_res. State: the maximum overlap (all zero = fresh contact).
@@ -41,18 +41,15 @@
 
 namespace epcontact {
 
-struct KogutEtsion {
+struct KogutEtsion : MaxOverlapHistory {
+    static constexpr LawId id{6}; // EPC_LAW_KOGUT_ETSION
     static constexpr const char* name = "kogut_etsion";
     static constexpr const char* source =
         "Kogut & Etsion (2002) J. Appl. Mech.; unloading: Etsion, Kligerman & Kadin (2005) Int. J. Solids Struct. "
         "(default) or Thornton (1997)";
     static constexpr bool closed_form = true;
     static constexpr bool yields = true;
-    static constexpr int state_size = 1;
-    static constexpr std::array<const char*, 1> slot_names{"max_overlap_m"};
     static constexpr std::array<const char*, 1> parameter_names{"unloading_model"};
-    using State = std::array<double, state_size>;
-    enum Slot { max_overlap = 0 };
     enum Unloading { etsion_kligerman_kadin = 0, thornton = 1 };
     static constexpr double hardness_ratio = 2.8; // H/σ_y
 
@@ -85,13 +82,6 @@ struct KogutEtsion {
         if (!(p.junctions[0].end <= p.junctions[1].published && p.junctions[1].end <= p.junctions[2].published))
             fail(Status::internal, "kogut_etsion: the junctions of the fits overlap");
         return p;
-    }
-
-    static bool state_valid(const Parameters&, double radius, const State& s) noexcept {
-        return max_overlap_valid(s[max_overlap], radius);
-    }
-    static void check_state(const Parameters& p, double radius, const State& s) {
-        if (!state_valid(p, radius, s)) fail_max_overlap_state(name, s[max_overlap], radius);
     }
 
     // The joined fit F/F_c at x > 0.

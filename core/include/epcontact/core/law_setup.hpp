@@ -10,23 +10,13 @@
 
 namespace epcontact {
 
-// Stable law ids: the C ABI's EPC_LAW_* numbers.
-enum class LawId : std::int32_t {
-    hertz = 1,
-    thornton = 2,
-    rathbone = 3,
-    jackson_green = 4,
-    brake = 5,
-    kogut_etsion = 6,
-    walton_braun = 7,
-    luding = 8,
-    fem_table = 9,
-};
+// A law's stable id: the C ABI's EPC_LAW_* number, declared by each law as its `id` (laws.hpp lists the laws).
+enum class LawId : std::int32_t {};
 
 constexpr int max_law_parameters = 8;
 
 struct LawSetup {
-    LawId law = LawId::hertz;
+    LawId law{1};  // EPC_LAW_HERTZ
     SecondBody second_body = SecondBody::rigid_flat;
     Material material1;
     Material material2;
@@ -45,7 +35,7 @@ struct PairProperties {
 // needs σ_y > 0; elastic laws only need it finite.
 void validate_setup(const LawSetup& setup, bool yields);
 
-// G*: 1/G* = (2−ν1)/G1 + (2−ν2)/G2 with G = E/(2(1+ν)); a rigid flat contributes nothing (spec "Conventions").
+// G*: 1/G* = (2−ν1)/G1 + (2−ν2)/G2 with G = E/(2(1+ν)); a rigid flat contributes nothing.
 double effective_shear_modulus(const LawSetup& setup);
 
 // E* from both bodies; p_y = A_y σ_y of the body that yields first (the smaller A_y σ_y of the deformable ones).

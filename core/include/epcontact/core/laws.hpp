@@ -1,5 +1,7 @@
-// The law registry: every law the library ships, listed once. A new law joins by adding its type to AllLaws
-// (and its id to LawId); the C ABI, the CLI, the batch kernels and the test suites pick it up from here.
+// The law registry: every law the library ships, listed once. A law declares its id, name, state and parameters in
+// its own header; it joins by its #include below and its entry in AllLaws. The C ABI (catalogue, handles, batch),
+// the scene loader, the CLI and the test suites pick it up from here; the test abi.mirrors checks its id against
+// the C header's EPC_LAW_* and its row in the README's law table.
 #pragma once
 
 #include <cstdint>
@@ -34,16 +36,18 @@ using AllLaws = LawList<Hertz, Thornton, Rathbone, JacksonGreen, Brake, KogutEts
                          FemTable>;
 
 template <class Law>
-constexpr LawId law_id();
-template <> constexpr LawId law_id<Hertz>() { return LawId::hertz; }
-template <> constexpr LawId law_id<Thornton>() { return LawId::thornton; }
-template <> constexpr LawId law_id<JacksonGreen>() { return LawId::jackson_green; }
-template <> constexpr LawId law_id<Brake>() { return LawId::brake; }
-template <> constexpr LawId law_id<KogutEtsion>() { return LawId::kogut_etsion; }
-template <> constexpr LawId law_id<WaltonBraun>() { return LawId::walton_braun; }
-template <> constexpr LawId law_id<Luding>() { return LawId::luding; }
-template <> constexpr LawId law_id<Rathbone>() { return LawId::rathbone; }
-template <> constexpr LawId law_id<FemTable>() { return LawId::fem_table; }
+constexpr LawId law_id() { return Law::id; }
+
+// No two registered laws share an id.
+template <class... Laws>
+constexpr bool ids_unique(LawList<Laws...>) {
+    const LawId ids[] = {Laws::id...};
+    for (std::size_t a = 0; a < sizeof...(Laws); ++a)
+        for (std::size_t b = a + 1; b < sizeof...(Laws); ++b)
+            if (ids[a] == ids[b]) return false;
+    return true;
+}
+static_assert(ids_unique(AllLaws{}), "two laws in AllLaws share an id");
 
 // Calls f(Law{}) for the law with this id; throws unknown_law if there is none.
 template <class F, class... Laws>
@@ -73,7 +77,7 @@ void for_each_law(F&& f) { for_each_law_impl(std::forward<F>(f), AllLaws{}); }
 
 // A law with its parameters and its effects, as a law handle holds it.
 struct AnyLaw {
-    LawId id = LawId::hertz;
+    LawId id{1};  // EPC_LAW_HERTZ
     AllLaws::Parameters parameters;
     std::int32_t effects = 0;       // Effect bits chosen at creation
     std::int32_t rolling_model = rolling_none;

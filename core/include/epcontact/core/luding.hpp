@@ -1,6 +1,6 @@
 // Luding (2008), Granular Matter, "Cohesive, frictional powders: contact models for tension": the linear hysteretic
 // spring with an unloading stiffness that grows with the maximum overlap, as LIGGGHTS `hooke/hysteresis` implements
-// it (spec "Linear hysteretic laws" [verified in MercuryDPM and LIGGGHTS sources]; LIGGGHTS details in
+// it (docs/physics.md "luding" [verified in MercuryDPM and LIGGGHTS sources]; LIGGGHTS details in
 // tests/peers/liggghts/README.md, read in normal_model_hooke_hysteresis.h):
 //   δ* = k2max/(k2max − k1) φ_f 2R*   (2R* is Luding's contact length a12; φ_f the dimensionless plasticity depth)
 //   virgin loading, δ ≥ δ_max:  F = k1 δ                         for δ ≤ δ*
@@ -9,7 +9,7 @@
 //                               δ_max < δ*:  k2 = k1 + (k2max − k1) δ_max/δ*,  δ0 = (1 − k1/k2) δ_max
 //                               δ_max ≥ δ*:  k2 = k2max,  δ0 = (1 − k1/k2max) δ* = φ_f 2R*
 //   no cohesion (k_c = 0, the default): F = max(0, F), the contact opens at δ0.
-// Beyond δ* the spec's sentence "δ0 = (1 − k1/k2) δ_max" with k2 capped at k2max is ambiguous: read literally, δ0
+// Beyond δ* the rule "δ0 = (1 − k1/k2) δ_max" with k2 capped at k2max is ambiguous: read literally, δ0
 // would keep growing past φ_f 2R* while loading stays on k1. We follow LIGGGHTS, which is also what φ_f means —
 // the plastic overlap saturates at δ0 = φ_f 2R*, and beyond δ* the contact loads and unloads elastically on the
 // k2max line. So an impact with δ_max ≫ δ* rebounds with e → 1, not √(k1/k2max) (the harness's closed form
@@ -46,17 +46,14 @@
 
 namespace epcontact {
 
-struct Luding {
+struct Luding : MaxOverlapHistory {
+    static constexpr LawId id{8}; // EPC_LAW_LUDING
     static constexpr const char* name = "luding";
     static constexpr const char* source = "Luding (2008) Granular Matter; as LIGGGHTS hooke/hysteresis";
     static constexpr bool closed_form = true;
     static constexpr bool yields = false; // σ_y is needed only for the default k1
-    static constexpr int state_size = 1;
-    static constexpr std::array<const char*, 1> slot_names{"max_overlap_m"};
     static constexpr std::array<const char*, 4> parameter_names{"loading_stiffness_N_per_m", "max_stiffness_ratio",
                                                                 "cohesion_stiffness_ratio", "plasticity_depth"};
-    using State = std::array<double, state_size>;
-    enum Slot { max_overlap = 0 };
 
     struct Parameters {
         using law = Luding;
@@ -71,7 +68,7 @@ struct Luding {
         Parameters p;
         p.loading = linear_loading_stiffness(setup, name, 0, parameter_names[0], p.pair);
         p.max_ratio = parameter_or(setup, 1, 5.0);
-        // Upper bounds keep k2max, k_c and δ* finite (fuzzing: k2max/k1 = DBL_MAX gave an infinite stiffness).
+        // Upper bounds keep k2max, k_c and δ* finite (k2max/k1 = DBL_MAX would give an infinite stiffness).
         if (!(p.max_ratio > 1.0 && p.max_ratio <= 1e6))
             fail_parameter(name, 1, parameter_names[1], p.max_ratio, "k2max/k1 must be in (1, 1e6] (0 selects 5)");
         p.cohesion_ratio = parameter_or(setup, 2, 0.0);
@@ -81,13 +78,6 @@ struct Luding {
         if (!(p.plasticity_depth > 0.0 && p.plasticity_depth <= 1.0))
             fail_parameter(name, 3, parameter_names[3], p.plasticity_depth, "phi_f must be in (0, 1] (0 selects 0.05)");
         return p;
-    }
-
-    static bool state_valid(const Parameters&, double radius, const State& s) noexcept {
-        return max_overlap_valid(s[max_overlap], radius);
-    }
-    static void check_state(const Parameters& p, double radius, const State& s) {
-        if (!state_valid(p, radius, s)) fail_max_overlap_state(name, s[max_overlap], radius);
     }
 
     static NormalResponse update(const Parameters& p, double effective_radius, double overlap, State& s) {

@@ -26,7 +26,7 @@
 // edge of the FEM data, where ρ ≤ 0.8 for every calibrated material]: the loading
 // curve extrapolates smoothly, but the residual-overlap trend (1 + k_r ε x^{3/2}) would reach ρ = 1 — no elastic
 // recovery at all, then an unloading curve above the loading curve, i.e. energy created — near 400 δ_y for steel.
-// Contact radius: √(R* δ) on virgin loading (spec: a_max² = R* δ_max); on unloading the elastic (Sneddon) relation
+// Contact radius: √(R* δ) on virgin loading (a_max² = R* δ_max, docs/physics.md "rathbone"); on unloading the elastic (Sneddon) relation
 // dF/dδ = 2E* a, which holds for the elastic unloading of any axisymmetric contact.
 // State (3 doubles; all zero = fresh):
 //   virgin mode    (slot 2 == 0): slot 0 = δ_m, slot 1 = F_m
@@ -49,6 +49,7 @@
 namespace epcontact {
 
 struct Rathbone {
+    static constexpr LawId id{3}; // EPC_LAW_RATHBONE
     static constexpr const char* name = "rathbone";
     static constexpr const char* source =
         "structure of Rathbone, Marigo, Dini & van Wachem (2015) Powder Technol.; constants: epcontact's own "
@@ -154,14 +155,12 @@ struct Rathbone {
         return stored_overlap_valid(s[0], radius) & (unloading ? unloading_valid : virgin_valid) &
                !((s[2] == 0.0) & (s[1] > 0.0) & (s[0] == 0.0));
     }
-    static void check_state(const Parameters& p, double radius, const State& s) {
-        if (!state_valid(p, radius, s))
-            fail(Status::invalid_state, std::string("rathbone state (") + slot_names[0] + " = " + format_value(s[0]) +
-                                            ", " + slot_names[1] + " = " + format_value(s[1]) + ", " + slot_names[2] +
-                                            " = " + format_value(s[2]) +
-                                            "): all finite and >= 0, slot 0 <= effective_radius = " + format_value(radius) +
-                                            " m, a maximum force <= the Hertz force at the maximum overlap, "
-                                            "coefficients <= 1e200, and a force needs an overlap");
+    static std::string state_message(const Parameters&, double radius, const State& s) {
+        return std::string("(") + slot_names[0] + " = " + format_value(s[0]) + ", " + slot_names[1] + " = " +
+               format_value(s[1]) + ", " + slot_names[2] + " = " + format_value(s[2]) +
+               "): all finite and >= 0, slot 0 <= effective_radius = " + format_value(radius) +
+               " m, a maximum force <= the Hertz force at the maximum overlap, coefficients <= 1e200, and a force "
+               "needs an overlap";
     }
 
     // Evaluates the virgin and the unloading curve for every contact and selects (the mode rule of the header

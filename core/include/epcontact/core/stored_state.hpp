@@ -1,4 +1,4 @@
-// What a stored normal-law state may hold (issue 10, K9): no more than an update can produce, so that a forged or
+// What a stored normal-law state may hold: no more than an update can produce, so that a forged or
 // corrupted state (a checkpoint, a host's history array, epc_contact_set_state) is refused with invalid_state
 // instead of overflowing an unloading curve to Inf (e.g. Thornton with F_max = 1e300 N at δ_max = 1e-4 m).
 //  - overlaps: updates accept overlaps up to the law range, 1 × R* (epc_law_scales), so a stored overlap is ≤ R*;
@@ -10,6 +10,7 @@
 // laws that remember only their maximum overlap (jackson_green, brake, kogut_etsion, walton_braun, luding).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -35,15 +36,23 @@ inline bool stored_coefficient_valid(double value) noexcept {
     return (value >= 0.0) & (value <= max_stored_coefficient);  // false for NaN
 }
 
-inline bool max_overlap_valid(double max_overlap, double effective_radius) noexcept {
-    return stored_overlap_valid(max_overlap, effective_radius);
-}
+// The one-slot history of the laws that remember only their maximum overlap: they derive from it and get their
+// state, its slot name and its validity rule from here.
+struct MaxOverlapHistory {
+    static constexpr int state_size = 1;
+    static constexpr std::array<const char*, 1> slot_names{"max_overlap_m"};
+    using State = std::array<double, state_size>;
+    enum Slot { max_overlap = 0 };
 
-[[noreturn, gnu::cold, gnu::noinline]] inline void fail_max_overlap_state(const char* law, double max_overlap,
-                                                                           double effective_radius) {
-    fail(Status::invalid_state, std::string(law) + " state max_overlap_m = " + format_value(max_overlap) +
-                                    ": must be finite, >= 0 and <= effective_radius = " +
-                                    format_value(effective_radius) + " m (the law's overlap range)");
-}
+    template <class Parameters>
+    static bool state_valid(const Parameters&, double effective_radius, const State& s) noexcept {
+        return stored_overlap_valid(s[max_overlap], effective_radius);
+    }
+    template <class Parameters>
+    static std::string state_message(const Parameters&, double effective_radius, const State& s) {
+        return "max_overlap_m = " + format_value(s[max_overlap]) + ": must be finite, >= 0 and <= effective_radius = " +
+               format_value(effective_radius) + " m (the law's overlap range)";
+    }
+};
 
 }  // namespace epcontact

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 
 #include "epcontact/core/hertz.hpp"
 #include "epcontact/core/law_setup.hpp"
@@ -19,6 +20,7 @@
 namespace epcontact {
 
 struct Thornton {
+    static constexpr LawId id{2}; // EPC_LAW_THORNTON
     static constexpr const char* name = "thornton";
     static constexpr const char* source = "Thornton (1997) J. Appl. Mech. 64:383; Rathbone et al. (2015) Eqs. 1-3";
     static constexpr bool closed_form = true;
@@ -51,7 +53,7 @@ struct Thornton {
         NormalResponse r;
         r.stiffness = M_PI * p.pair.yield_pressure * effective_radius;
         r.force = at_yield.force + r.stiffness * (overlap - yield_overlap);
-        r.contact_radius = std::sqrt(effective_radius * overlap); // a_max² = R* δ_max (derived, see spec)
+        r.contact_radius = std::sqrt(effective_radius * overlap); // a_max² = R* δ_max (derived, docs/physics.md "thornton")
         r.branch = Branch::plastic;
         return r;
     }
@@ -66,15 +68,10 @@ struct Thornton {
                              stored_force_valid(fmax, p.pair.effective_modulus, effective_radius, dmax);
         return bounded & !((fmax > 0.0) & (dmax == 0.0)) & !((dmax > p.yield_ratio * effective_radius) & !(fmax > 0.0));
     }
-    static void check_state(const Parameters& p, double effective_radius, const State& s) {
-        const double dmax = s[max_overlap], fmax = s[max_force];
-        if (!state_valid(p, effective_radius, s))
-            fail(Status::invalid_state, "thornton state (max_overlap_m = " + format_value(dmax) +
-                                            ", max_force_N = " + format_value(fmax) +
-                                            "): both must be finite and >= 0, max_overlap_m <= effective_radius = " +
-                                            format_value(effective_radius) +
-                                            " m, max_force_N <= the Hertz force at max_overlap_m, and a yielded "
-                                            "maximum needs a force");
+    static std::string state_message(const Parameters&, double effective_radius, const State& s) {
+        return "(max_overlap_m = " + format_value(s[max_overlap]) + ", max_force_N = " + format_value(s[max_force]) +
+               "): both must be finite and >= 0, max_overlap_m <= effective_radius = " + format_value(effective_radius) +
+               " m, max_force_N <= the Hertz force at max_overlap_m, and a yielded maximum needs a force";
     }
 
     static NormalResponse update(const Parameters& p, double effective_radius, double overlap, State& s) {

@@ -1,8 +1,8 @@
-// Walton & Braun (1986), J. Rheol.: the linear hysteretic spring (spec "Linear hysteretic laws" [verified in
+// Walton & Braun (1986), J. Rheol.: the linear hysteretic spring (docs/physics.md "walton_braun" [verified in
 // MercuryDPM and LIGGGHTS sources]):
 //   virgin loading (δ ≥ δ_max):  F = K_L δ
 //   below the maximum:           F = K_U (δ − δ_res),  δ_res = δ_max (1 − K_L/K_U),  F = 0 for δ ≤ δ_res
-//   K_U = K_L / e²  (the restitution target e; the spec's other option K_U = K_L + S F_max is not implemented)
+//   K_U = K_L / e²  (the restitution target e; Walton & Braun's other option K_U = K_L + S F_max is not implemented)
 // so that a normal impact rebounds with exactly e = √(K_L/K_U) at any speed [derived: the energies ½K_Lδ_max² in,
 // ½K_U(δ_max − δ_res)² = ½(K_L/K_U)K_Lδ_max² out]. Re-loading retraces the unloading line up to δ_max. No adhesion:
 // F ≥ 0. The contact radius is √(R* δ) on loading and a_max √s on the unloading line (unloading_curve.hpp, n = 1).
@@ -32,16 +32,13 @@
 
 namespace epcontact {
 
-struct WaltonBraun {
+struct WaltonBraun : MaxOverlapHistory {
+    static constexpr LawId id{7}; // EPC_LAW_WALTON_BRAUN
     static constexpr const char* name = "walton_braun";
     static constexpr const char* source = "Walton & Braun (1986) J. Rheol.";
     static constexpr bool closed_form = true;
     static constexpr bool yields = false; // σ_y is needed only for the default K_L
-    static constexpr int state_size = 1;
-    static constexpr std::array<const char*, 1> slot_names{"max_overlap_m"};
     static constexpr std::array<const char*, 2> parameter_names{"loading_stiffness_N_per_m", "restitution"};
-    using State = std::array<double, state_size>;
-    enum Slot { max_overlap = 0 };
 
     struct Parameters {
         using law = WaltonBraun;
@@ -57,13 +54,6 @@ struct WaltonBraun {
         if (!(e > 0.0 && e <= 1.0)) fail_parameter(name, 1, parameter_names[1], e, "must be in (0, 1] (0 selects sqrt(2/3))");
         p.stiffness_ratio = 1.0 / (e * e);
         return p;
-    }
-
-    static bool state_valid(const Parameters&, double radius, const State& s) noexcept {
-        return max_overlap_valid(s[max_overlap], radius);
-    }
-    static void check_state(const Parameters& p, double radius, const State& s) {
-        if (!state_valid(p, radius, s)) fail_max_overlap_state(name, s[max_overlap], radius);
     }
 
     static NormalResponse update(const Parameters& p, double effective_radius, double overlap, State& s) {
