@@ -205,7 +205,7 @@ def write_header(calib, path):
         '//   (x_m <= 1: delta_res = 0, A = 0, B = F_max/delta_max^1.5).',
         '// Unloading/re-loading: u = delta - delta_res, F_u = u (A + B sqrt u) (0 if u <= 0); F = min(F_u, F_v(delta)).',
         'inline constexpr double RATHBONE_LAMBDA_REF = %.17g;' % C['load_a']['lam_ref'],
-        '// contact yield pressure p_y = A_Y0 * exp(A_Y1 * nu) * sigma_y (models.md project default)',
+        '// contact yield pressure p_y = A_Y0 * exp(A_Y1 * nu) * sigma_y (the project default, docs/physics.md)',
         'inline constexpr double RATHBONE_A_Y0 = 1.295;',
         'inline constexpr double RATHBONE_A_Y1 = 0.736;',
     ]

@@ -20,7 +20,7 @@ inline constexpr const char* RATHBONE_CALIBRATION_SOURCE =
 //   (x_m <= 1: delta_res = 0, A = 0, B = F_max/delta_max^1.5).
 // Unloading/re-loading: u = delta - delta_res, F_u = u (A + B sqrt u) (0 if u <= 0); F = min(F_u, F_v(delta)).
 inline constexpr double RATHBONE_LAMBDA_REF = 6.3089187778934335;
-// contact yield pressure p_y = A_Y0 * exp(A_Y1 * nu) * sigma_y (models.md project default)
+// contact yield pressure p_y = A_Y0 * exp(A_Y1 * nu) * sigma_y (the project default, docs/physics.md)
 inline constexpr double RATHBONE_A_Y0 = 1.295;
 inline constexpr double RATHBONE_A_Y1 = 0.736;
 // virgin loading: F/F_y = s^3 (1 + a t)/(1 + a t + b t^2), s = sqrt(delta/delta_y), t = s - 1

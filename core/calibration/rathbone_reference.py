@@ -2,12 +2,12 @@
 """Pure-Python reference implementation of epcontact's Rathbone-type elastic-plastic normal contact law
 (our own FEM calibration, core/calibration/rathbone_calibration.json -- NOT the constants of
 Rathbone, Marigo, Dini & van Wachem 2015, whose equations are not available to the project), plus the
-Thornton (1997) and Jackson-Green (2005) comparison laws of shared/spec/models.md.
+Thornton (1997) and Jackson-Green (2005) comparison laws of docs/physics.md.
 
 Conventions: overlap delta >= 0, repulsive force F >= 0, SI units. For two spheres use the effective
-E*, R* of models.md (the FEM is a sphere on a rigid flat: E* = E/(1-nu^2), R* = R).
+E*, R* of docs/physics.md (the FEM is a sphere on a rigid flat: E* = E/(1-nu^2), R* = R).
 
-Law (x = delta/delta_y, s = sqrt(x), t = s - 1; F_y, delta_y of models.md with A_y = 1.295 exp(0.736 nu);
+Law (x = delta/delta_y, s = sqrt(x), t = s - 1; F_y, delta_y of docs/physics.md with A_y = 1.295 exp(0.736 nu);
 lambda = ln(E*/sigma_y), eps = delta_y/R*):
   virgin loading   x <= 1 : F = F_y x^{3/2}                                   (Hertz)
                    x >  1 : F = F_y s^3 (1 + a t) / (1 + a t + b t^2)         (C1 at x = 1)
@@ -33,7 +33,7 @@ import os
 HERE = os.path.dirname(os.path.abspath(__file__))
 CALIB_PATH = os.path.join(HERE, 'rathbone_calibration.json')
 
-A_Y = lambda nu: 1.295 * math.exp(0.736 * nu)  # noqa: E731  (models.md project default)
+A_Y = lambda nu: 1.295 * math.exp(0.736 * nu)  # noqa: E731  (the project default, docs/physics.md)
 
 
 def material(E, nu, sy, R):
@@ -153,7 +153,7 @@ def force_path(E, nu, sy, R, deltas, calib=None, geometry='flat'):
 
 
 # ---------------------------------------------------------------------------------------------------
-# comparison laws (shared/spec/models.md)
+# comparison laws (docs/physics.md)
 # ---------------------------------------------------------------------------------------------------
 def thornton_path(E, nu, sy, R, deltas):
     m = material(E, nu, sy, R)
@@ -187,7 +187,7 @@ def thornton_residual(E, nu, sy, R, dmax):
 
 
 def jackson_green_loading(E, nu, sy, R, d):
-    """Jackson & Green (2005) loading, sphere on rigid flat, E' = E/(1-nu^2) (models.md)."""
+    """Jackson & Green (2005) loading, sphere on rigid flat, E' = E/(1-nu^2) (docs/physics.md)."""
     Ep = E / (1.0 - nu * nu)
     C = 1.295 * math.exp(0.736 * nu)
     dc = (math.pi * C * sy / (2.0 * Ep)) ** 2 * R
@@ -203,7 +203,7 @@ def jackson_green_loading(E, nu, sy, R, d):
 
 
 def jcg_residual(E, nu, sy, R, dmax):
-    """Jackson, Chusoipin & Green (2005) residual overlap (models.md)."""
+    """Jackson, Chusoipin & Green (2005) residual overlap (docs/physics.md)."""
     Ep = E / (1.0 - nu * nu)
     C = 1.295 * math.exp(0.736 * nu)
     dc = (math.pi * C * sy / (2.0 * Ep)) ** 2 * R

@@ -13,7 +13,7 @@ namespace epcontact {
 double hertz_contact_time(double effective_modulus, double effective_radius, double effective_mass,
                           double impact_velocity) {
     // Factor by factor: m*², E*², R* v would under- or overflow at the ends of the bounds before the 1/5 power
-    // (fuzzing: R* v underflowed to 0 at v = 5e-324 m/s, t_H = Inf, so the relative step cap was infinite).
+    // (R* v underflows to 0 at v = 5e-324 m/s, which would make t_H, and so the relative step cap, infinite).
     return 2.868 * std::pow(effective_mass / effective_modulus, 0.4) * std::pow(effective_radius, -0.2) *
            std::pow(impact_velocity, -0.2);
 }
@@ -67,7 +67,7 @@ ImpactResult normal_impact(const AnyLaw& law, double effective_radius, double ef
         using C = decltype(composite);
         ImpactResult result;
         const TimeScales scales = time_scales<C>(law, p, effective_radius, effective_mass, impact_velocity);
-        // K3 (issue 10): a step so fine that the contact would need more than max_steps_per_contact_time steps is
+        // A step so fine that the contact would need more than max_steps_per_contact_time steps is
         // refused up front, rather than integrated for seconds (or minutes) before EPC_ERR_NO_CONVERGENCE.
         if (time_step > 0.0 && !(time_step * max_steps_per_contact_time >= scales.shorter))
             fail(Status::invalid_argument,

@@ -15,7 +15,7 @@ void validate_material(const std::string& prefix, const Material& m, bool yields
     require_positive(prefix + ".youngs_modulus", m.youngs_modulus);
     // Magnitude bounds (input_bounds.hpp says why: δ_y/R* and F_y stay normal, forces finite, for every law).
     bounds::require_in_range(prefix + ".youngs_modulus", m.youngs_modulus, bounds::min_modulus, bounds::max_modulus, "Pa");
-    // ν = 0.5 (incompressible) makes several fitted relations singular; the spec's range is [0, 0.5).
+    // ν = 0.5 (incompressible) makes several fitted relations singular, hence [0, 0.5).
     if (!(std::isfinite(m.poisson_ratio) && m.poisson_ratio >= 0.0 && m.poisson_ratio < 0.5))
         fail(Status::invalid_argument,
              prefix + ".poisson_ratio = " + format_value(m.poisson_ratio) + ": must be in [0, 0.5)");

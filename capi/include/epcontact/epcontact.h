@@ -15,7 +15,7 @@
  *     point, so a caller compiled against an older header is never written past its struct.
  *   - Counts and strides are int64_t. Strides are in elements (doubles), not bytes.
  *
- * Conventions (see README and the models spec): the overlap δ ≥ 0 is the total approach of the two centres;
+ * Conventions (README, docs/physics.md): the overlap δ ≥ 0 is the total approach of the two centres;
  * a negative overlap is separation (force 0), not an error. The force is the repulsive normal force, ≥ 0, with two
  * documented exceptions: `luding` with a cohesion stiffness (opt-in adhesion), and damping without limit_damping.
  * Effective radius R* (1/R* = 1/R1 + 1/R2; a sphere on a flat: R* = R1) and effective mass m* are per

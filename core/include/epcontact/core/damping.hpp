@@ -1,5 +1,5 @@
 // Viscous normal damping from a restitution target, in the form LIGGGHTS, LAMMPS and Chrono share for Hertz
-// (spec "Tangential and damping"):
+// (docs/physics.md, the damping effect):
 //   β = ln e / √(ln² e + π²),  F_d = −2 √(5/6) β √(S_n m*) dδ/dt,
 // with S_n the normal law's tangent stiffness dF/dδ (= 2 E* a for Hertz, the S_n of those codes). By default the
 // dashpot may pull while the contact opens (as in those codes): the β(e) relation is calibrated that way, and a

@@ -1,5 +1,5 @@
 // Etsion, Kligerman & Kadin (2005), Int. J. Solids Struct., unloading of an elastic–plastic loaded sphere
-// [unverified: spec "Unloading laws usable with Jackson–Green"; constants not checked against the paper]:
+// [unverified: docs/physics.md "jackson_green", its unloading laws; constants not checked against the paper]:
 //   F/F_max = ((δ − δ_res)/(δ_max − δ_res))^n,   n = 1.5 (δ_max/δ_c)^{−0.0331},
 //   δ_res/δ_max = [1 − (δ_max/δ_c)^{−0.28}] [1 − (δ_max/δ_c)^{−0.69}],   fitted for 1 < δ_max/δ_c ≤ 110.
 // Used by jackson_green (option) and kogut_etsion (default). Two changes, both stated where the laws use it:

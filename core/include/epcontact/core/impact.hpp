@@ -24,7 +24,7 @@ struct ImpactResult {
 double hertz_contact_time(double effective_modulus, double effective_radius, double effective_mass,
                           double impact_velocity);
 
-// Step limits (issue 10, K3: no call may run for seconds). A given time step finer than contact time /
+// Step limits (no call may run for seconds). A given time step finer than contact time /
 // max_steps_per_contact_time (the shorter time scale above) is refused with invalid_argument; an impact that has not
 // ended after max_contact_times times the longer time scale (max(t_H, π √(m*/k))), or after max_steps steps, fails
 // with no_convergence. At the automatic step that is 2e5 steps (milliseconds).

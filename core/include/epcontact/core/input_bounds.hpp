@@ -1,7 +1,7 @@
-// Documented magnitude bounds on the physical inputs (issue 10, fuzz class K2; docs/bad_input.md "Magnitude
-// bounds"). A finite but absurd value (a radius of 1e300 m, a modulus of DBL_MAX) used to overflow a force, a
-// stiffness or an impact time scale to ±Inf/NaN with EPC_OK; such values are now refused up front with
-// EPC_ERR_INVALID_ARGUMENT and a message naming the parameter and its value, like every other bad input.
+// Documented magnitude bounds on the physical inputs (docs/bad_input.md "Magnitude bounds"). A finite but absurd
+// value (a radius of 1e300 m, a modulus of DBL_MAX) would overflow a force, a stiffness or an impact time scale to
+// ±Inf/NaN; such values are refused up front with EPC_ERR_INVALID_ARGUMENT and a message naming the parameter and
+// its value, like every other bad input.
 //
 // The bounds are generous beyond any physical DEM use (reduced units included), and chosen so that every
 // intermediate quantity of every law and effect stays a finite, normal double:

@@ -1,5 +1,5 @@
 // Materials and the effective properties of a contact pair, in one place for every law.
-// Conventions follow ../shared/spec/models.md ("Conventions", "Yield").
+// Conventions (effective modulus and radius, the contact yield pressure) as docs/physics.md states them.
 #pragma once
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Tangential friction: Mindlin no-slip, incremental (spec "Tangential and damping"; as in LIGGGHTS, LAMMPS,
+// Tangential friction: Mindlin no-slip, incremental (docs/physics.md, the tangential effect; as in LIGGGHTS, LAMMPS,
 // Kratos): ΔF_t = −k_t Δξ_t with k_t = 8 G* a, where a is the normal law's CURRENT contact radius (so an
 // elastic–plastic contact is as stiff as its flattened patch), capped by Coulomb |F_t| ≤ μ F_n.
 // Before each increment the stored force is
@@ -24,7 +24,7 @@ struct TangentialSpring {
     static constexpr std::array<int, 4> swap_signs{-1, -1, -1, +1};
 
     // Rotates a stored vector into the plane normal to n, keeping its magnitude (rescaled: a stored rolling torque
-    // (5e-18, 0, 1e300) N m with n = z has a projection 2e317 times smaller, fuzz k12).
+    // (5e-18, 0, 1e300) N m with n = z has a projection 2e317 times smaller: a ratio of the two would overflow).
     static Vec3 into_tangent_plane(const Vec3& stored, const Vec3& n) {
         const Vec3 projected = stored - stored.dot(n) * n;
         const double old_norm = stored.stableNorm(), new_norm = projected.stableNorm();
