@@ -34,7 +34,7 @@ option(EPC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 
 if(EPC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_compile_definitions(EPC_NO_FLATTEN)  # core/include/epcontact/core/batch.hpp says why
+  add_compile_definitions(EPC_NO_FLATTEN)  # core/include/epcontact/core/kernels/batch.hpp says why
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -7,7 +7,7 @@ foreach(target epcontact epcontact_static)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/core/include ${PROJECT_SOURCE_DIR}/core/calibration)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
   target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic ${EPC_KERNEL_OPTIONS})
 endforeach()

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <type_traits>
 
-#include "epcontact/core/batch.hpp"
+#include "epcontact/core/kernels/batch.hpp"
 #include "epcontact/epcontact.h"
 
 #define EPC_BATCH_FIELDS(X)                                                                                         \

@@ -1,7 +1,7 @@
 // What the opaque handles of the C ABI hold: the core's objects, nothing more.
 #pragma once
 
-#include "epcontact/core/contact.hpp"
+#include "epcontact/core/kernels/contact.hpp"
 #include "epcontact/core/laws.hpp"
 
 struct epc_law {

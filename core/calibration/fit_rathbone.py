@@ -3,7 +3,7 @@
 
     /usr/bin/python3 core/calibration/fit_rathbone.py [--data core/calibration/fem_data]
 
-Writes core/calibration/rathbone_calibration.json, core/calibration/rathbone_calibration.hpp and
+Writes core/calibration/rathbone_calibration.json, core/include/epcontact/core/calibration/rathbone_calibration.hpp and
 core/calibration/fem_data/fit_report.md (errors on fitted and held-out cases, Thornton and
 Jackson-Green against the same FEM). The constants are OUR fit, not the published ones of
 Rathbone et al. (2015).
@@ -19,6 +19,8 @@ import numpy as np
 from scipy.optimize import least_squares
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+# Generated headers go to the core's source tree, beside the laws that include them.
+GENERATED = os.path.join(HERE, '..', 'include', 'epcontact', 'core', 'calibration')
 sys.path.insert(0, HERE)
 import fem_data_io as io          # noqa: E402
 import rathbone_reference as ref  # noqa: E402
@@ -231,7 +233,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--data', default=os.path.join(HERE, 'fem_data'))
     ap.add_argument('--out-json', default=os.path.join(HERE, 'rathbone_calibration.json'))
-    ap.add_argument('--out-hpp', default=os.path.join(HERE, 'rathbone_calibration.hpp'))
+    ap.add_argument('--out-hpp', default=os.path.join(GENERATED, 'rathbone_calibration.hpp'))
     ap.add_argument('--report', default=None)
     a = ap.parse_args()
     D = io.load_all(a.data)

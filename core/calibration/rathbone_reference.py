@@ -113,7 +113,7 @@ def turning_point(p, dmax, Fmax):
     xm = dmax * p['inv_dy']
     if xm <= 1.0:
         return 0.0, 0.0, Fmax / dmax ** 1.5 if dmax > 0 else p['k']
-    # As core/include/epcontact/core/rathbone.hpp: beyond 1.5x the edge of the FEM data the shape parameters are
+    # As core/include/epcontact/core/laws/rathbone.hpp: beyond 1.5x the edge of the FEM data the shape parameters are
     # held (rho and w at x_fit = clamp(0.03/eps, 2, 150)); inside the data this changes nothing.
     xm = min(xm, min(max(0.03 / p['eps'], 2.0), 150.0))
     rho = residual_ratio(p, xm)

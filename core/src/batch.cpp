@@ -1,4 +1,4 @@
-#include "epcontact/core/batch.hpp"
+#include "epcontact/core/kernels/batch.hpp"
 
 #include <string>
 

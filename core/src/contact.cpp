@@ -1,4 +1,4 @@
-#include "epcontact/core/contact.hpp"
+#include "epcontact/core/kernels/contact.hpp"
 
 #include <string>
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "epcontact/core/batch.hpp"
+#include "epcontact/core/kernels/batch.hpp"
 #include "epcontact/core/error.hpp"
 #include "epcontact/core/input_bounds.hpp"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "epcontact/core/batch.hpp"
+#include "epcontact/core/kernels/batch.hpp"
 #include "epcontact/core/laws.hpp"
 
 namespace epcontact {

@@ -5,7 +5,7 @@
 #include <array>
 #include <cstdint>
 
-#include "epcontact/core/effects.hpp"
+#include "epcontact/core/effects/effects.hpp"
 #include "epcontact/core/material.hpp"
 
 namespace epcontact {

@@ -10,19 +10,19 @@
 #include <utility>
 #include <variant>
 
-#include "epcontact/core/composite.hpp"
-#include "epcontact/core/effects.hpp"
+#include "epcontact/core/kernels/composite.hpp"
+#include "epcontact/core/effects/effects.hpp"
 #include "epcontact/core/error.hpp"
-#include "epcontact/core/fem_table.hpp"
-#include "epcontact/core/brake.hpp"
-#include "epcontact/core/hertz.hpp"
-#include "epcontact/core/jackson_green.hpp"
-#include "epcontact/core/kogut_etsion.hpp"
+#include "epcontact/core/laws/fem_table.hpp"
+#include "epcontact/core/laws/brake.hpp"
+#include "epcontact/core/laws/hertz.hpp"
+#include "epcontact/core/laws/jackson_green.hpp"
+#include "epcontact/core/laws/kogut_etsion.hpp"
 #include "epcontact/core/law_setup.hpp"
-#include "epcontact/core/luding.hpp"
-#include "epcontact/core/rathbone.hpp"
-#include "epcontact/core/thornton.hpp"
-#include "epcontact/core/walton_braun.hpp"
+#include "epcontact/core/laws/luding.hpp"
+#include "epcontact/core/laws/rathbone.hpp"
+#include "epcontact/core/laws/thornton.hpp"
+#include "epcontact/core/laws/walton_braun.hpp"
 
 namespace epcontact {
 

@@ -15,7 +15,7 @@
 #include <string>
 
 #include "epcontact/core/error.hpp"
-#include "epcontact/core/hertz.hpp"
+#include "epcontact/core/laws/hertz.hpp"
 
 namespace epcontact {
 

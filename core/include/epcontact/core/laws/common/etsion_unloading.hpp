@@ -15,7 +15,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "epcontact/core/unloading_curve.hpp"
+#include "epcontact/core/laws/common/unloading_curve.hpp"
 
 namespace epcontact {
 

@@ -9,9 +9,9 @@
 
 #include <array>
 
-#include "epcontact/core/effects.hpp"
+#include "epcontact/core/effects/effects.hpp"
 #include "epcontact/core/response.hpp"
-#include "epcontact/core/tangential.hpp"
+#include "epcontact/core/effects/tangential.hpp"
 
 namespace epcontact {
 

@@ -48,16 +48,16 @@
 #include <cmath>
 
 #include "epcontact/core/error.hpp"
-#include "epcontact/core/etsion_unloading.hpp"
-#include "epcontact/core/fit_junction.hpp"
-#include "epcontact/core/hertz.hpp"
-#include "epcontact/core/law_parameters.hpp"
+#include "epcontact/core/laws/common/etsion_unloading.hpp"
+#include "epcontact/core/laws/common/fit_junction.hpp"
+#include "epcontact/core/laws/hertz.hpp"
+#include "epcontact/core/laws/common/law_parameters.hpp"
 #include "epcontact/core/law_setup.hpp"
 #include "epcontact/core/stored_state.hpp"
 #include "epcontact/core/material.hpp"
 #include "epcontact/core/response.hpp"
-#include "epcontact/core/unloading_curve.hpp"
-#include "epcontact/core/yielding_body.hpp"
+#include "epcontact/core/laws/common/unloading_curve.hpp"
+#include "epcontact/core/laws/common/yielding_body.hpp"
 
 namespace epcontact {
 

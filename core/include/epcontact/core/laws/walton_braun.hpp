@@ -23,12 +23,12 @@
 #include <cmath>
 
 #include "epcontact/core/error.hpp"
-#include "epcontact/core/law_parameters.hpp"
+#include "epcontact/core/laws/common/law_parameters.hpp"
 #include "epcontact/core/law_setup.hpp"
 #include "epcontact/core/stored_state.hpp"
-#include "epcontact/core/linear_spring.hpp"
+#include "epcontact/core/laws/common/linear_spring.hpp"
 #include "epcontact/core/response.hpp"
-#include "epcontact/core/unloading_curve.hpp"
+#include "epcontact/core/laws/common/unloading_curve.hpp"
 
 namespace epcontact {
 

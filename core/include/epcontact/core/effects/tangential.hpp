@@ -12,7 +12,7 @@
 #include <array>
 #include <cmath>
 
-#include "epcontact/core/effects.hpp"
+#include "epcontact/core/effects/effects.hpp"
 #include "epcontact/core/response.hpp"
 
 namespace epcontact {

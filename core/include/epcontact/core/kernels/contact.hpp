@@ -7,8 +7,8 @@
 #include <array>
 #include <cstdint>
 
-#include "epcontact/core/batch.hpp"
-#include "epcontact/core/composite.hpp"
+#include "epcontact/core/kernels/batch.hpp"
+#include "epcontact/core/kernels/composite.hpp"
 #include "epcontact/core/laws.hpp"
 #include "epcontact/core/response.hpp"
 

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <string>
 
-#include "epcontact/core/hertz.hpp"
+#include "epcontact/core/laws/hertz.hpp"
 #include "epcontact/core/law_setup.hpp"
 #include "epcontact/core/response.hpp"
 #include "epcontact/core/stored_state.hpp"

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "epcontact/core/composite.hpp"
+#include "epcontact/core/kernels/composite.hpp"
 #include "epcontact/core/error.hpp"
 #include "epcontact/core/input_bounds.hpp"
 #include "epcontact/core/laws.hpp"

@@ -10,12 +10,12 @@
 #include <string>
 #include <type_traits>
 
-#include "epcontact/core/damping.hpp"
+#include "epcontact/core/effects/damping.hpp"
 #include "epcontact/core/error.hpp"
-#include "epcontact/core/effects.hpp"
+#include "epcontact/core/effects/effects.hpp"
 #include "epcontact/core/response.hpp"
-#include "epcontact/core/rolling.hpp"
-#include "epcontact/core/tangential.hpp"
+#include "epcontact/core/effects/rolling.hpp"
+#include "epcontact/core/effects/tangential.hpp"
 
 namespace epcontact {
 

@@ -3,8 +3,8 @@
 // residual overlap, re-loading along the unloading branch back to the maximum — rebuilt BY THE PAPER'S METHOD with
 // OUR constants: fitted to CalculiX FEM of an elastic–perfectly plastic sphere on a rigid flat
 // (core/calibration/: fem_grid.py, fit_rathbone.py, README.md; constants in the generated
-// core/calibration/rathbone_calibration.hpp). The paper's own equations and constants are not available to us;
-// nothing here is theirs.
+// calibration/rathbone_calibration.hpp). The paper's own equations and constants are not available to us; nothing
+// here is theirs.
 //
 // With x = δ/δ_y, s = √x, t = s − 1 (δ_y, F_y of Eq. 2 with the project's p_y):
 //   virgin loading, x ≤ 1:   F = F_y x^{3/2}                                  (Hertz)
@@ -43,8 +43,8 @@
 #include "epcontact/core/material.hpp"
 #include "epcontact/core/response.hpp"
 #include "epcontact/core/stored_state.hpp"
-#include "epcontact/core/yielding_body.hpp"
-#include "rathbone_calibration.hpp"
+#include "epcontact/core/laws/common/yielding_body.hpp"
+#include "epcontact/core/calibration/rathbone_calibration.hpp"
 
 namespace epcontact {
 

@@ -9,7 +9,7 @@
 
 #include "epcontact/core/error.hpp"
 #include "epcontact/core/input_bounds.hpp"
-#include "epcontact/core/law_parameters.hpp"
+#include "epcontact/core/laws/common/law_parameters.hpp"
 #include "epcontact/core/law_setup.hpp"
 
 namespace epcontact {

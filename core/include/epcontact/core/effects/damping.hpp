@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-#include "epcontact/core/effects.hpp"
+#include "epcontact/core/effects/effects.hpp"
 #include "epcontact/core/response.hpp"
 
 namespace epcontact {
