@@ -23,6 +23,23 @@ constexpr int max_state_size = max_state_size_of(AllLaws{}) + TangentialSpring::
                                RollingResistance<rolling_epsd>::state_size;
 
 class Contact {
+    // Runs the law on make_input(Composite{}) (which checks what it builds) with a copy of the state, stores the
+    // copy back and returns result(output). The input is built inside the dispatch, so that a bare law's update
+    // materialises only the numbers it reads, and result() keeps only what the caller returns.
+    template <class MakeInput, class Result>
+    auto update_checked(MakeInput&& make_input, Result&& result) {
+        return visit_composite(*law_, [&](auto composite, const auto& p) {
+            using C = decltype(composite);
+            const ContactInput in = make_input(composite);
+            typename C::State s{};
+            std::copy_n(state_.begin(), C::state_size, s.begin());
+            const ContactOutput r = C::update(p, law_->effect_parameters, in, s);
+            std::copy_n(s.begin(), C::state_size, state_.begin());
+            branch_ = r.normal.branch;
+            return result(r);
+        });
+    }
+
 public:
     // Checks R* and m* (the magnitude bounds of input_bounds.hpp); `law` must outlive the contact.
     Contact(const AnyLaw& law, double effective_radius, double effective_mass);
@@ -31,20 +48,28 @@ public:
     NormalResponse update(double overlap) {
         if (law_->effects != 0) fail_effects_need_inputs();
         check_contact_inputs(*law_, overlap, effective_radius_, 0);
-        ContactInput in;
-        in.overlap = overlap;
-        in.effective_radius = effective_radius_;
-        return update_checked(in, [](auto, const ContactInput&) {}).normal;
+        return update_checked(
+            [&](auto) {
+                ContactInput in;
+                in.overlap = overlap;
+                in.effective_radius = effective_radius_;
+                return in;
+            },
+            [](const ContactOutput& r) { return r.normal; });
     }
 
-    // With the effects' inputs; in.effective_radius and in.effective_mass are the contact's own.
-    ContactOutput update(ContactInput in) {
-        in.effective_radius = effective_radius_;
-        in.effective_mass = effective_mass_;
-        check_contact_inputs(*law_, in.overlap, effective_radius_, 0);
-        return update_checked(in, [](auto composite, const ContactInput& checked) {
-            check_effect_inputs<decltype(composite)>(checked, 0);
-        });
+    // With the effects' inputs; the contact's own R* and m* replace input.effective_radius and effective_mass.
+    ContactOutput update(const ContactInput& input) {
+        check_contact_inputs(*law_, input.overlap, effective_radius_, 0);
+        return update_checked(
+            [&](auto composite) {
+                ContactInput in = input;
+                in.effective_radius = effective_radius_;
+                in.effective_mass = effective_mass_;
+                check_effect_inputs<decltype(composite)>(in, 0);
+                return in;
+            },
+            [](const ContactOutput& r) { return r; });
     }
 
     Branch branch() const noexcept { return branch_; }
@@ -60,21 +85,6 @@ public:
 
 private:
     [[noreturn]] void fail_effects_need_inputs() const;
-
-    // Checks with check(Composite{}, in), then updates a copy of the state and stores it back.
-    template <class Check>
-    ContactOutput update_checked(const ContactInput& in, Check&& check) {
-        return visit_composite(*law_, [&](auto composite, const auto& p) {
-            using C = decltype(composite);
-            check(composite, in);
-            typename C::State s{};
-            std::copy_n(state_.begin(), C::state_size, s.begin());
-            const ContactOutput r = C::update(p, law_->effect_parameters, in, s);
-            std::copy_n(s.begin(), C::state_size, state_.begin());
-            branch_ = r.normal.branch;
-            return r;
-        });
-    }
 
     const AnyLaw* law_;
     double effective_radius_;
