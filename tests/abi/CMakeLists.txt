@@ -61,6 +61,9 @@ add_test(NAME abi.mirrors COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/c
          $<TARGET_FILE:epcontact>)
 set_tests_properties(abi.api_table abi.table_markers abi.exports abi.soname abi.c99_header abi.compliance
                      abi.compliance_detects_breaks abi.mirrors PROPERTIES LABELS "abi" TIMEOUT 120)
+# Label python too: it loads the library into the (uninstrumented) interpreter through ctypes, which a sanitized
+# library refuses, so the sanitizer step leaves it out with the other python tests.
+set_tests_properties(abi.mirrors PROPERTIES LABELS "abi;python")
 if(EPC_SANITIZE)
   # A sanitized library has another register allocation and an ASan runtime that abi-dumper cannot load: its dump
   # says nothing about the release ABI, which the ordinary build checks.
