@@ -3,8 +3,8 @@
 // residual overlap, re-loading along the unloading branch back to the maximum — rebuilt BY THE PAPER'S METHOD with
 // OUR constants: fitted to CalculiX FEM of an elastic–perfectly plastic sphere on a rigid flat
 // (core/calibration/: fem_grid.py, fit_rathbone.py, README.md; constants in the generated
-// core/calibration/rathbone_calibration.hpp). The paper's own equations and constants are not available to us;
-// nothing here is theirs.
+// calibration/rathbone_calibration.hpp). The paper's own equations and constants are not available to us; nothing
+// here is theirs.
 //
 // With x = δ/δ_y, s = √x, t = s − 1 (δ_y, F_y of Eq. 2 with the project's p_y):
 //   virgin loading, x ≤ 1:   F = F_y x^{3/2}                                  (Hertz)
@@ -26,7 +26,7 @@
 // edge of the FEM data, where ρ ≤ 0.8 for every calibrated material]: the loading
 // curve extrapolates smoothly, but the residual-overlap trend (1 + k_r ε x^{3/2}) would reach ρ = 1 — no elastic
 // recovery at all, then an unloading curve above the loading curve, i.e. energy created — near 400 δ_y for steel.
-// Contact radius: √(R* δ) on virgin loading (spec: a_max² = R* δ_max); on unloading the elastic (Sneddon) relation
+// Contact radius: √(R* δ) on virgin loading (a_max² = R* δ_max, docs/physics.md "rathbone"); on unloading the elastic (Sneddon) relation
 // dF/dδ = 2E* a, which holds for the elastic unloading of any axisymmetric contact.
 // State (3 doubles; all zero = fresh):
 //   virgin mode    (slot 2 == 0): slot 0 = δ_m, slot 1 = F_m
@@ -43,12 +43,13 @@
 #include "epcontact/core/material.hpp"
 #include "epcontact/core/response.hpp"
 #include "epcontact/core/stored_state.hpp"
-#include "epcontact/core/yielding_body.hpp"
-#include "rathbone_calibration.hpp"
+#include "epcontact/core/laws/common/yielding_body.hpp"
+#include "epcontact/core/calibration/rathbone_calibration.hpp"
 
 namespace epcontact {
 
 struct Rathbone {
+    static constexpr LawId id{3}; // EPC_LAW_RATHBONE
     static constexpr const char* name = "rathbone";
     static constexpr const char* source =
         "structure of Rathbone, Marigo, Dini & van Wachem (2015) Powder Technol.; constants: epcontact's own "
@@ -154,14 +155,12 @@ struct Rathbone {
         return stored_overlap_valid(s[0], radius) & (unloading ? unloading_valid : virgin_valid) &
                !((s[2] == 0.0) & (s[1] > 0.0) & (s[0] == 0.0));
     }
-    static void check_state(const Parameters& p, double radius, const State& s) {
-        if (!state_valid(p, radius, s))
-            fail(Status::invalid_state, std::string("rathbone state (") + slot_names[0] + " = " + format_value(s[0]) +
-                                            ", " + slot_names[1] + " = " + format_value(s[1]) + ", " + slot_names[2] +
-                                            " = " + format_value(s[2]) +
-                                            "): all finite and >= 0, slot 0 <= effective_radius = " + format_value(radius) +
-                                            " m, a maximum force <= the Hertz force at the maximum overlap, "
-                                            "coefficients <= 1e200, and a force needs an overlap");
+    static std::string state_message(const Parameters&, double radius, const State& s) {
+        return std::string("(") + slot_names[0] + " = " + format_value(s[0]) + ", " + slot_names[1] + " = " +
+               format_value(s[1]) + ", " + slot_names[2] + " = " + format_value(s[2]) +
+               "): all finite and >= 0, slot 0 <= effective_radius = " + format_value(radius) +
+               " m, a maximum force <= the Hertz force at the maximum overlap, coefficients <= 1e200, and a force "
+               "needs an overlap";
     }
 
     // Evaluates the virgin and the unloading curve for every contact and selects (the mode rule of the header
