@@ -132,7 +132,7 @@ Scene parse_scene(const std::string& text) {
     json root;
     try {
         root = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse errors and numbers beyond the double range alike
         fail(Status::invalid_argument, std::string("scene: not valid JSON: ") + e.what());
     }
     allow_only(root, "scene", {"description", "units", "materials", "interactions"});

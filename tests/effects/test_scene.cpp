@@ -92,6 +92,8 @@ TEST(Scene, BadScenesNameTheKeyPath) {
         {with("\"yield_stress\": 60e6, ", ""), EPC_ERR_INVALID_ARGUMENT, "interactions[0] (mcc–mcc): material1.yield_stress = 0"},
         {with("\"restitution\": 0.5", "\"restitution\": \"high\""), EPC_ERR_INVALID_ARGUMENT, "interactions[2].effects.damping.restitution: must be a number"},
         {"{\"materials\": {}, ", EPC_ERR_INVALID_ARGUMENT, "not valid JSON"},
+        // a number beyond the double range is bad input, not an internal error
+        {with("\"youngs_modulus\": 8e9", "\"youngs_modulus\": 8e400"), EPC_ERR_INVALID_ARGUMENT, "number overflow parsing '8e400'"},
     };
     for (const auto& k : cases) {
         epc_scene* scene = reinterpret_cast<epc_scene*>(0x1);

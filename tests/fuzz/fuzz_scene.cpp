@@ -157,8 +157,6 @@ void run(const std::string& text, const std::vector<std::string>& extra_names) {
     epc_scene* scene = reinterpret_cast<epc_scene*>(0x1);
     const int32_t s = CALL(epc_scene_load_string)(text.c_str(), &scene);
     if (s != EPC_OK) {
-        // S1 (open, regressions/README.md): a number beyond the double range fails EPC_ERR_INTERNAL.
-        if (!fuzz::strict() && s == EPC_ERR_INTERNAL && std::strstr(epc_last_error(), "number overflow")) return;
         fuzz::require_clear_failure(s);
         FUZZ_REQUIRE(scene == nullptr, "a rejected scene left *scene set");
         return;
