@@ -229,10 +229,12 @@ def all_jobs():
             + [(t, r, nu, k, o, 'check') for t, r, nu, k, o in CHECKS])
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument('--out', default=OUT_DEFAULT)
-    ap.add_argument('--work', default='/tmp/epc_fem_hemisphere')
+def command_line(doc, out, work, jobs, describe):
+    """The grid drivers' shared command line: parse it, select the jobs (tuples whose first item is the tag) and
+    print them for --list. Returns (args, selected jobs), or (args, None) when nothing is to be run."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('--out', default=out)
+    ap.add_argument('--work', default=work)
     ap.add_argument('--jobs', type=int, default=2)
     ap.add_argument('--only', nargs='*', default=None, help='tags to run, in this order (default: all)')
     ap.add_argument('--missing', action='store_true', help='only the tags without a CSV in --out')
@@ -241,7 +243,6 @@ def main():
     a = ap.parse_args()
     global REUSE
     REUSE = a.reuse
-    jobs = all_jobs()
     if a.only:
         byname = {j[0]: j for j in jobs}
         unknown = [t for t in a.only if t not in byname]
@@ -252,12 +253,23 @@ def main():
         jobs = [j for j in jobs if not os.path.exists(os.path.join(a.out, j[0] + '.csv'))]
     if a.list:
         for j in jobs:
-            print(j[0], j[1], j[2], j[3], j[5])
-        return
-    with cf.ThreadPoolExecutor(a.jobs) as ex:
-        futs = [ex.submit(run_case, t, r, nu, k, a.out, a.work, o, role) for t, r, nu, k, o, role in jobs]
-        for fu in cf.as_completed(futs):
+            print(describe(j))
+        return a, None
+    return a, jobs
+
+
+def run_all(jobs, n_jobs, run):
+    """Run each job through run(job) on n_jobs threads (one ccx each), reporting each as it finishes."""
+    with cf.ThreadPoolExecutor(n_jobs) as ex:
+        for fu in cf.as_completed([ex.submit(run, j) for j in jobs]):
             print('done', fu.result(), flush=True)
+
+
+def main():
+    a, jobs = command_line(__doc__, OUT_DEFAULT, '/tmp/epc_fem_hemisphere', all_jobs(),
+                           lambda j: '%s %s %s %s %s' % (j[0], j[1], j[2], j[3], j[5]))
+    if jobs is not None:
+        run_all(jobs, a.jobs, lambda j: run_case(j[0], j[1], j[2], j[3], a.out, a.work, j[4], j[5]))
 
 
 if __name__ == '__main__':

@@ -8,8 +8,6 @@ reference (fem_hemisphere), delta = change of the centre distance. Each case loa
 fully) -> re-loads past each maximum, the maxima set by the pair's yield overlap as in fem_hemisphere.maxima_for.
 Each finished run writes <out>/<tag>.csv with both materials in its header.
 """
-import argparse
-import concurrent.futures as cf
 import datetime
 import os
 import sys
@@ -85,33 +83,10 @@ def run_pair(tag, s1, s2, out, work, role, n=hemi.MESH_N, inc=hemi.INC_PER_DOUBL
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument('--out', default=OUT_DEFAULT)
-    ap.add_argument('--work', default='/tmp/epc_fem_pairs')
-    ap.add_argument('--jobs', type=int, default=2)
-    ap.add_argument('--only', nargs='*', default=None)
-    ap.add_argument('--missing', action='store_true')
-    ap.add_argument('--list', action='store_true')
-    ap.add_argument('--reuse', action='store_true')
-    a = ap.parse_args()
-    hemi.REUSE = a.reuse
-    jobs = list(PAIRS)
-    if a.only:
-        byname = {j[0]: j for j in jobs}
-        unknown = [t for t in a.only if t not in byname]
-        if unknown:
-            sys.exit('unknown tags: %s' % ' '.join(unknown))
-        jobs = [byname[t] for t in a.only]
-    if a.missing:
-        jobs = [j for j in jobs if not os.path.exists(os.path.join(a.out, j[0] + '.csv'))]
-    if a.list:
-        for j in jobs:
-            print(*j)
-        return
-    with cf.ThreadPoolExecutor(a.jobs) as ex:
-        futs = [ex.submit(run_pair, t, s1, s2, a.out, a.work, role) for t, s1, s2, role in jobs]
-        for fu in cf.as_completed(futs):
-            print('done', fu.result(), flush=True)
+    a, jobs = hemi.command_line(__doc__, OUT_DEFAULT, '/tmp/epc_fem_pairs', list(PAIRS),
+                                lambda j: ' '.join(str(x) for x in j))
+    if jobs is not None:
+        hemi.run_all(jobs, a.jobs, lambda j: run_pair(j[0], j[1], j[2], a.out, a.work, j[3]))
 
 
 if __name__ == '__main__':
