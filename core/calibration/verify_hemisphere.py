@@ -54,7 +54,8 @@ def measures(c):
 
 def richardson(h, v):
     """Three values v at refinement parameters h (h -> 0 converged): observed order p and the extrapolated value,
-    from v = v_inf + C h^p. Returns (p, v_inf) or (nan, nan) when the differences do not shrink monotonically."""
+    from v = v_inf + C h^p. Returns (p, v_inf); v_inf is nan when the differences do not shrink monotonically or
+    p lies outside [0.5, 4] (then the finest level is the reference)."""
     (h1, h2, h3), (v1, v2, v3) = h, v
     d1, d2 = v1 - v2, v2 - v3
     if d1 == 0 or d2 == 0 or d1 * d2 < 0 or abs(d2) >= abs(d1):
@@ -72,6 +73,8 @@ def richardson(h, v):
         else:
             lo = mid
     p = 0.5 * (lo + hi)
+    if not 0.5 <= p <= 4.0:            # far from any order the discretisation can have: not asymptotic yet
+        return p, float('nan')
     C = d2 / (h2 ** p - h3 ** p)
     return p, v3 - C * h3 ** p
 
@@ -93,16 +96,18 @@ def refinement_table(D, base, runs, h, label):
         vals = [float(interp_log(M[t]['x'], M[t]['fs'], np.array([xq]))[0]) for t in runs]
         p, vinf = richardson(h, vals)
         vb = vals[runs.index(base)] if base in runs else float('nan')
+        ref_v, how = (vinf, '') if np.isfinite(vinf) else (vals[-1], ' (vs finest)')
         L.append('| loading F/F_y at %.3g delta_y | ' % xq + ' | '.join('%.5g' % v for v in vals)
-                 + ' | %.2f | %.5g | %+.2f%% |' % (p, vinf, 100 * (vb / vinf - 1) if np.isfinite(vinf) else float('nan')))
+                 + ' | %.2f | %.5g | %+.2f%%%s |' % (p, vinf, 100 * (vb / ref_v - 1), how))
     for k in range(len(ref['unl'])):
         if not all(len(M[t]['unl']) > k for t in runs):
             continue
         vals = [M[t]['unl'][k]['rho'] for t in runs]
         p, vinf = richardson(h, vals)
         vb = vals[runs.index(base)]
+        ref_v, how = (vinf, '') if np.isfinite(vinf) else (vals[-1], ' (vs finest)')
         L.append('| delta_res/delta_max after %.3g delta_y | ' % ref['unl'][k]['xm'] + ' | '.join('%.5f' % v for v in vals)
-                 + ' | %.2f | %.5f | %+.2f%% |' % (p, vinf, 100 * (vb / vinf - 1) if np.isfinite(vinf) else float('nan')))
+                 + ' | %.2f | %.5f | %+.2f%%%s |' % (p, vinf, 100 * (vb / ref_v - 1), how))
         for name in ('shape', 're'):
             arr = np.array([M[t]['unl'][k][name] for t in runs])
             if not np.isfinite(arr).any():
