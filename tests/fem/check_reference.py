@@ -55,7 +55,7 @@ def main():
         F = ref.step(p, st, x * dy)
         if abs(F / (Fy * x ** 1.5) - 1) > 1e-9:
             fails.append('elastic unloading at x=%g' % x)
-    # identical spheres: same force at twice the overlap (models.md mapping)
+    # identical spheres: same force at twice the overlap (docs/physics.md, "Conventions")
     path = [x * dy for x in (1, 5, 30, 12, 20, 45, 80, 50)]
     F1 = ref.force_path(E, nu, sy, R, path, cal)
     F2 = ref.force_path(E, nu, sy, R, [2 * d for d in path], cal, geometry='identical')
