@@ -77,6 +77,7 @@ inline Pack root(Pack x) { return Pack(hn::Sqrt(x.v)); }
 inline Pack absolute(Pack x) { return Pack(hn::Abs(x.v)); }
 inline PackMask finite(Pack x) { return PackMask{hn::IsFinite(x.v)}; }
 inline Pack choose(PackMask mask, Pack a, Pack b) { return Pack(hn::IfThenElse(mask.m, a.v, b.v)); }
+inline bool any(PackMask) { return true; }  // kernels/lanes.hpp: every branch computed for a vector
 
 template <class F, class... V, std::size_t... I>
 inline void call_lane(F& f, double (&lanes)[sizeof...(V)][max_lanes], std::size_t j, std::index_sequence<I...>) {

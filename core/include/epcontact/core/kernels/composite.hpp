@@ -13,6 +13,7 @@
 #include "epcontact/core/effects/adhesion.hpp"
 #include "epcontact/core/effects/damping.hpp"
 #include "epcontact/core/error.hpp"
+#include "epcontact/core/kernels/lanes.hpp"
 #include "epcontact/core/effects/effects.hpp"
 #include "epcontact/core/response.hpp"
 #include "epcontact/core/effects/rolling.hpp"
@@ -95,8 +96,8 @@ struct Composite {
         });
     }
 
-    static ContactOutput update(const typename Law::Parameters& p, const EffectParameters& e, const ContactInput& in,
-                                State& s) {
+    EPC_SCALAR_INLINE static ContactOutput update(const typename Law::Parameters& p, const EffectParameters& e,
+                                                  const ContactInput& in, State& s) {
         ContactOutput out;
         if constexpr (state_size == Law::state_size) {
             (void)e;

@@ -2,7 +2,9 @@
 // T = double (one contact: the handle and the scalar batch kernel) and with T = a SIMD vector of doubles (several
 // contacts per instruction: the vector batch kernel, core/src/vector_batch.cpp). What T must provide:
 //   + − × ÷ with T and double on either side, comparisons giving mask_t<T>, masks combined with & | !,
-//   root(x) (the IEEE square root), absolute(x), finite(x), choose(mask, a, b) (a where mask, else b), and
+//   root(x) (the IEEE square root), absolute(x), finite(x), choose(mask, a, b) (a where mask, else b), any(mask)
+//   (whether some lane may hold: lets one contact skip the branches it is not on, which changes no selected value;
+//   a vector answers true, every branch computed, as contacts arrive in random branch order), and
 //   where_each(mask, f, v...): calls f(double&...) lane by lane, only for the lanes where mask holds (the rare
 //   steps that need a libm function: pow, cbrt — so both builds call the same libm and get the same bits).
 // Branches become masks: every branch's value is computed and the mask selects. Because + − × ÷ and √ are
@@ -34,11 +36,23 @@ inline double root(double x) { return std::sqrt(x); }
 inline double absolute(double x) { return std::fabs(x); }
 inline bool finite(double x) { return std::isfinite(x); }
 inline double choose(bool mask, double a, double b) { return mask ? a : b; }
+inline bool any(bool mask) { return mask; }
 
 template <class F, class... V>
 void where_each(bool mask, F&& f, V&... values) {
     if (mask) f(values...);
 }
+
+// The one-contact updates (a law's update and the composite's) are EPC_SCALAR_INLINE: inlined into their caller
+// with everything they call, so the handle pays no call into the law and builds no output it does not return (GCC
+// left them out of line, costing Hertz about 18 instructions per call on the handle path, measured with callgrind).
+// Only the double instantiation: the vector kernel flattens its own (core/src/vector_batch.cpp). Sanitizer and
+// fuzzing builds (EPC_NO_FLATTEN, kernels/batch.hpp says why) leave inlining to the compiler.
+#if defined(EPC_NO_FLATTEN)
+#define EPC_SCALAR_INLINE inline
+#else
+#define EPC_SCALAR_INLINE [[gnu::always_inline, gnu::flatten]] inline
+#endif
 
 // What update_lanes returns: NormalResponse with the branch as a number (the Branch value), so that it can be a
 // lane of T too.

@@ -71,7 +71,7 @@ struct Hertz {
                                choose(touching, h.contact_radius, zero),
                                choose(touching, T(branch_code(Branch::elastic)), T(branch_code(Branch::separated)))};
     }
-    static NormalResponse update(const Parameters& p, double effective_radius, double overlap, State& s) {
+    EPC_SCALAR_INLINE static NormalResponse update(const Parameters& p, double effective_radius, double overlap, State& s) {
         return to_response(update_lanes(p, effective_radius, overlap, s));
     }
 };

@@ -65,22 +65,31 @@ struct Thornton {
     }
 
     // Every branch is evaluated and selected by masks (lane-generic, kernels/lanes.hpp: the handle, the scalar and
-    // the vector batch kernel all run this code). Below a yielded maximum the elastic recovery (F_max/k_un)^{2/3}
-    // takes libm's cbrt, lane by lane, only for the contacts that are there.
+    // the vector batch kernel all run this code), except that a branch no lane is on is skipped (any(mask)): one
+    // contact per call then pays only for its own branch, and a vector of contacts that are all apart pays nothing.
+    // Below a yielded maximum the elastic recovery (F_max/k_un)^{2/3} takes libm's cbrt, lane by lane, only for the
+    // contacts that are there.
     template <class T>
-    static LaneResponse<T> update_lanes(const Parameters& p, T radius, T overlap, std::array<T, state_size>& s) {
+    static LaneResponse<T> update_lanes(const Parameters& p, T radius, T overlap,
+                                                        std::array<T, state_size>& s) {
         using M = mask_t<T>;
-        const double modulus = p.pair.effective_modulus;
-        const T zero(0.0), dmax = s[max_overlap], fmax = s[max_force];
+        const T zero(0.0);
         const M touching = overlap > 0.0;
+        LaneResponse<T> r{zero, zero, zero, T(branch_code(Branch::separated))};
+        if (!any(touching)) return r;  // apart: no force, the maximum stays
+        const double modulus = p.pair.effective_modulus;
+        const T dmax = s[max_overlap], fmax = s[max_force];
         const M loading = touching & (overlap >= dmax);
         // The virgin curve: Hertz up to δ_y, then the plastic line; its contact radius is √(R* δ) on both
         // (a_max² = R* δ_max, derived, docs/physics.md "thornton").
         const T yield_overlap = p.yield_ratio * radius;
         const HertzTerms<T> elastic = hertz_terms(modulus, radius, overlap);
         const M plastic = !(overlap <= yield_overlap);
+        const M on_plastic = loading & plastic;
         const T plastic_stiffness = M_PI * p.pair.yield_pressure * radius;
-        const T plastic_force = hertz_terms(modulus, radius, yield_overlap).force + plastic_stiffness * (overlap - yield_overlap);
+        T plastic_force = zero;
+        if (any(on_plastic))
+            plastic_force = hertz_terms(modulus, radius, yield_overlap).force + plastic_stiffness * (overlap - yield_overlap);
         const T loading_force = choose(plastic, plastic_force, elastic.force);
         // A force that underflowed to 0 (denormal overlaps, absurdly small p_y) is no maximum worth keeping.
         const M store = loading & (loading_force > 0.0);
@@ -88,17 +97,19 @@ struct Thornton {
         s[max_force] = choose(store, loading_force, fmax);
         // Below a maximum that never yielded the contact unloads along Hertz, i.e. the elastic terms above.
         const M yielded = !(dmax <= yield_overlap);
-        // Divide first: R* · F_Hertz would underflow for tiny radii before the division brings it back.
-        const T unloading_radius = radius * (hertz_terms(modulus, radius, dmax).force / fmax);
-        T elastic_recovery = fmax / hertz_constant(modulus, unloading_radius);
         const M unloading = touching & (!loading) & yielded;
-        where_each(unloading, [](double& v) { v = std::cbrt(v); }, elastic_recovery);
-        const T residual_overlap = dmax - elastic_recovery * elastic_recovery;
-        const HertzTerms<T> unloaded = hertz_terms(modulus, unloading_radius, overlap - residual_overlap);
-        const M on_unloading = unloading & (!(overlap <= residual_overlap));
+        M on_unloading = unloading;
+        HertzTerms<T> unloaded{zero, zero, zero};
+        if (any(unloading)) {
+            // Divide first: R* · F_Hertz would underflow for tiny radii before the division brings it back.
+            const T unloading_radius = radius * (hertz_terms(modulus, radius, dmax).force / fmax);
+            T elastic_recovery = fmax / hertz_constant(modulus, unloading_radius);
+            where_each(unloading, [](double& v) { v = std::cbrt(v); }, elastic_recovery);
+            const T residual_overlap = dmax - elastic_recovery * elastic_recovery;
+            unloaded = hertz_terms(modulus, unloading_radius, overlap - residual_overlap);
+            on_unloading = unloading & (!(overlap <= residual_overlap));
+        }
         const M on_elastic = touching & ((loading & (!plastic)) | ((!loading) & (!yielded)));
-        const M on_plastic = loading & plastic;
-        LaneResponse<T> r{};
         r.force = choose(on_elastic, elastic.force,
                          choose(on_plastic, plastic_force, choose(on_unloading, unloaded.force, zero)));
         r.stiffness = choose(on_elastic, elastic.stiffness,
@@ -107,10 +118,10 @@ struct Thornton {
                                   choose(on_unloading, unloaded.contact_radius, zero));
         r.branch = choose(on_elastic, T(branch_code(Branch::elastic)),
                           choose(on_plastic, T(branch_code(Branch::plastic)),
-                                 choose(on_unloading, T(branch_code(Branch::unloading)), T(branch_code(Branch::separated)))));
+                                 choose(on_unloading, T(branch_code(Branch::unloading)), r.branch)));
         return r;
     }
-    static NormalResponse update(const Parameters& p, double effective_radius, double overlap, State& s) {
+    EPC_SCALAR_INLINE static NormalResponse update(const Parameters& p, double effective_radius, double overlap, State& s) {
         return to_response(update_lanes(p, effective_radius, overlap, s));
     }
 };
