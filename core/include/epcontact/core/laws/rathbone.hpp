@@ -47,6 +47,7 @@
 #include "epcontact/core/stored_state.hpp"
 #include "epcontact/core/laws/common/yielding_body.hpp"
 #include "epcontact/core/calibration/rathbone_calibration.hpp"
+#include "epcontact/core/calibration/rathbone_calibration_2.hpp"
 
 namespace epcontact {
 
@@ -63,8 +64,24 @@ struct Rathbone {
     static constexpr std::array<const char*, 3> slot_names{"max_overlap_m_or_residual_overlap_m",
                                                            "max_force_N_or_linear_coefficient_N_per_m",
                                                            "unloading_coefficient_N_per_m1.5_or_0"};
-    static constexpr std::array<ParameterSpec, 0> parameter_specs{};
+    static constexpr std::array<ParameterSpec, 1> parameter_specs{choice_parameter(
+        "calibration",
+        "constants: 0 the newest (= 2), 1 those of version 0.1.0 (truncated-region small-strain FEM), 2 the "
+        "whole-hemisphere finite-strain FEM (centre approach)",
+        3)};
+    static constexpr int newest_calibration = 2;
     using State = std::array<double, state_size>;
+
+    // Calibration set 2 (rathbone_calibration_2.hpp): its own virgin, residual and unloading forms (header comment).
+    struct Set2 {
+        double a, b, d;             // virgin shape (1 + a t)/(1 + a t + b t² + d t³)
+        double size_q;              // √ε: Q = √(δ/R) = √ε s of the sphere-on-flat problem
+        double size_s_hold;         // s beyond which Q is held (δ/R = RATIO_HOLD)
+        double kappa, g;            // size factor (1 + κ Q)/(1 + g Q²)
+        double res_c, res_p, res_n, res_k_eps;  // ρ = c (1 − x_h^−p)^n (1 + k ε x_h)
+        double w_inf, w_q, w_k;     // w = w_inf (1 − x_h^−q)(1 − k_w √(ε x_h))
+        double x_hold;              // x_h = min(x_m, x_hold)
+    };
 
     struct Parameters {
         using law = Rathbone;
@@ -78,15 +95,24 @@ struct Rathbone {
         double yield_stiffness_factor; // F_y / (δ_y R*)
         double epsilon;            // δ_y/R of the sphere-on-flat problem of the yielding body
         double fitted_max_ratio;   // x_fit: turning points beyond it take ρ and w from x_fit
+        int calibration;           // 1 or 2: which constants, and with them which forms
+        double stored_force_scale; // 1 (set 1), 1/(1 + κ √RATIO_HOLD) (set 2): a stored F_m times it is <= Hertz
+        Set2 set2;
     };
 
     static double calibrated(double c0, double c_lambda, double c_nu, double lambda, double nu) {
         return c0 + c_lambda * (lambda - calibration::RATHBONE_LAMBDA_REF) + c_nu * (nu - 0.3);
     }
 
+    static double calibrated2(double c0, double c_y, double c_nu, double y, double nu) {
+        return c0 + c_y * y + c_nu * (nu - 0.3);
+    }
+
     static Parameters make(const LawSetup& setup) {
         using namespace calibration;
         Parameters p{};
+        const double chosen = read_parameter<Rathbone>(setup, 0);
+        p.calibration = chosen == 0.0 ? newest_calibration : static_cast<int>(chosen);
         p.pair = pair_properties(setup, yields);
         p.yield_ratio = yield_overlap_per_radius(p.pair.effective_modulus, p.pair.yield_pressure);
         p.yield_force_factor = yield_force_per_radius_squared(p.pair.effective_modulus, p.yield_ratio);
@@ -105,6 +131,11 @@ struct Rathbone {
         p.shape_k = calibrated(RATHBONE_UNL_K_C0, RATHBONE_UNL_K_CLAM, RATHBONE_UNL_K_CNU, lambda, nu);
         p.epsilon = yield_overlap_per_radius(body.plane_strain_modulus, body.yield_pressure_factor * body.yield_stress);
         p.fitted_max_ratio = std::clamp(0.03 / p.epsilon, 2.0, 150.0);
+        p.stored_force_scale = 1.0;
+        if (p.calibration == 2) {
+            make_set2(p, nu);
+            return p;
+        }
         // Far outside the fitted λ range the linear trends could turn the loading curve non-monotone or singular;
         // the denominator 1 + a t + b t² and the large-x slope a/b must stay positive.
         if (!(p.load_a > 0.0 && p.load_b > 0.0))
@@ -112,6 +143,37 @@ struct Rathbone {
                                           format_value(nu) + " are too far outside the calibrated range "
                                                              "(E'/sigma_y 50-2000, nu 0.2-0.4)");
         return p;
+    }
+
+    // Set 2: coefficients at Y = 10√ε and ν, both clamped to the calibrated box (outside it the law keeps the
+    // coefficients of its edge; ε itself, in the size and residual terms, is the material's own).
+    static void make_set2(Parameters& p, double nu_body) {
+        using namespace calibration;
+        Set2& q = p.set2;
+        const double eps = p.epsilon;
+        const double y = std::clamp(10.0 * std::sqrt(eps), 0.0, RATHBONE2_Y_MAX);
+        const double nu = std::clamp(nu_body, RATHBONE2_NU_MIN, RATHBONE2_NU_MAX);
+        q.a = calibrated2(RATHBONE2_LOAD_A_C0, RATHBONE2_LOAD_A_CY, RATHBONE2_LOAD_A_CNU, y, nu);
+        q.b = calibrated2(RATHBONE2_LOAD_B_C0, RATHBONE2_LOAD_B_CY, RATHBONE2_LOAD_B_CNU, y, nu);
+        q.d = calibrated2(RATHBONE2_LOAD_D_C0, RATHBONE2_LOAD_D_CY, RATHBONE2_LOAD_D_CNU, y, nu);
+        q.kappa = calibrated2(RATHBONE2_LOAD_KAPPA_C0, RATHBONE2_LOAD_KAPPA_CY, RATHBONE2_LOAD_KAPPA_CNU, y, nu);
+        q.g = calibrated2(RATHBONE2_LOAD_G_C0, RATHBONE2_LOAD_G_CY, RATHBONE2_LOAD_G_CNU, y, nu);
+        q.res_c = calibrated2(RATHBONE2_RES_C_C0, RATHBONE2_RES_C_CY, RATHBONE2_RES_C_CNU, y, nu);
+        q.res_p = calibrated2(RATHBONE2_RES_P_C0, RATHBONE2_RES_P_CY, RATHBONE2_RES_P_CNU, y, nu);
+        q.res_n = calibrated2(RATHBONE2_RES_N_C0, RATHBONE2_RES_N_CY, RATHBONE2_RES_N_CNU, y, nu);
+        q.res_k_eps = calibrated2(RATHBONE2_RES_K_C0, RATHBONE2_RES_K_CY, RATHBONE2_RES_K_CNU, y, nu) * eps;
+        q.w_inf = calibrated2(RATHBONE2_UNL_W_INF_C0, RATHBONE2_UNL_W_INF_CY, RATHBONE2_UNL_W_INF_CNU, y, nu);
+        q.w_q = calibrated2(RATHBONE2_UNL_Q_C0, RATHBONE2_UNL_Q_CY, RATHBONE2_UNL_Q_CNU, y, nu);
+        q.w_k = calibrated2(RATHBONE2_UNL_K_W_C0, RATHBONE2_UNL_K_W_CY, RATHBONE2_UNL_K_W_CNU, y, nu);
+        q.size_q = std::sqrt(eps);
+        q.size_s_hold = std::sqrt(RATHBONE2_RATIO_HOLD / eps);
+        q.x_hold = std::clamp(RATHBONE2_RATIO_HOLD / eps, 2.0, RATHBONE2_X_HOLD_MAX);
+        // (1 + κ Q)/(1 + g Q²) <= 1 + κ Q <= 1 + κ √RATIO_HOLD and the shape factor is <= 1: F <= that times Hertz.
+        p.stored_force_scale = 1.0 / (1.0 + q.kappa * std::sqrt(RATHBONE2_RATIO_HOLD));
+        // The generator checks these over the whole box (form_study.checks); kept here as the law's own guard.
+        if (!(q.a > 0.0 && q.b > 0.0 && q.d >= 0.0 && q.g >= 0.0 && q.kappa >= 0.0 && q.res_c > 0.0 && q.res_p > 0.0 &&
+              q.res_n > 0.0 && q.w_q > 0.0))
+            fail(Status::unsupported, "rathbone: calibration 2 gives an invalid curve for nu = " + format_value(nu_body));
     }
 
     template <class T>
@@ -125,6 +187,12 @@ struct Rathbone {
     // (kernels/lanes.hpp).
     template <class T>
     static Loading<T> loading(const Parameters& p, T radius, T overlap) {
+        return p.calibration == 2 ? loading2(p, radius, overlap) : loading1(p, radius, overlap);
+    }
+
+    // Set 1 (0.1.0): one square root and two divisions (x and 1/den).
+    template <class T>
+    static Loading<T> loading1(const Parameters& p, T radius, T overlap) {
         const T x = overlap / (p.yield_ratio * radius), s = root(x);
         const mask_t<T> yielded = x > 1.0;
         const T t = choose(yielded, s - 1.0, T(0.0));
@@ -142,8 +210,61 @@ struct Rathbone {
         return r;
     }
 
-    // (δ_res, A, B) of the unloading branch from a yielded maximum (x_m > 1).
+    // Set 2: F = F_y s³ N/D, N = (1 + a t)(1 + κ Q), D = (1 + a t + b t² + d t³)(1 + g Q²), Q = √ε min(s, s_hold):
+    // one square root and two divisions (x and 1/D), as set 1. Below yield t = 0 and F = F_Hertz (1 + κ Q)/(1 + g Q²).
+    template <class T>
+    static Loading<T> loading2(const Parameters& p, T radius, T overlap) {
+        const Set2& c = p.set2;
+        const T x = overlap / (p.yield_ratio * radius), s = root(x);
+        const mask_t<T> yielded = x > 1.0, held = s > c.size_s_hold;
+        const T zero(0.0);
+        const T t = choose(yielded, s - 1.0, zero);
+        const T q = c.size_q * choose(held, T(c.size_s_hold), s);
+        const T dq = choose(held, zero, T(c.size_q));  // dQ/ds
+        const T shape_num = 1.0 + c.a * t, shape_den = shape_num + t * t * (c.b + c.d * t);
+        const T size_num = 1.0 + c.kappa * q, size_den = 1.0 + c.g * q * q;
+        const T num = shape_num * size_num, inverse_den = 1.0 / (shape_den * size_den);
+        const T shape = num * inverse_den;
+        // dN/ds and dD/ds (dt/ds = 1 above yield, 0 below).
+        const T da = choose(yielded, T(c.a), zero);
+        const T dnum = da * size_num + shape_num * c.kappa * dq;
+        const T dden = (da + t * (2.0 * c.b + 3.0 * c.d * t)) * size_den + shape_den * 2.0 * c.g * q * dq;
+        const T dshape = (dnum - shape * dden) * inverse_den;
+        Loading<T> r{};
+        r.contact_radius = radius * p.root_yield_ratio * s;
+        r.force = p.yield_force_factor * radius * radius * x * s * shape;
+        r.stiffness = p.yield_stiffness_factor * radius * s * (1.5 * shape + 0.5 * s * dshape);
+        r.yielded = yielded;
+        return r;
+    }
+
     static State turning_point(const Parameters& p, double radius, double max_overlap, double max_force) {
+        return p.calibration == 2 ? turning_point2(p, radius, max_overlap, max_force)
+                                  : turning_point1(p, radius, max_overlap, max_force);
+    }
+
+    // Set 2: (δ_res, B, A) of F = u^{3/2} (A − B √u) = F_m r^{3/2} (1 + w − w √r), from a yielded maximum. ρ is
+    // raised where needed so that the branch leaves δ_m at least as steeply as the virgin curve (just above yield
+    // only: there the size term makes the virgin curve steeper than x^{3/2}); then re-loading meets the virgin curve
+    // at δ_m again and rises above it beyond.
+    static State turning_point2(const Parameters& p, double radius, double max_overlap, double max_force) {
+        using namespace calibration;
+        const Set2& c = p.set2;
+        const double xm = std::min(max_overlap / (p.yield_ratio * radius), c.x_hold);
+        const double w = std::clamp(c.w_inf * (1.0 - std::pow(xm, -c.w_q)) * (1.0 - c.w_k * std::sqrt(p.epsilon * xm)),
+                                    0.0, RATHBONE2_W_MAX);
+        const double fitted = c.res_c * std::pow(1.0 - std::pow(xm, -c.res_p), c.res_n) * (1.0 + c.res_k_eps * xm);
+        const Loading<double> v = loading2(p, radius, max_overlap);
+        const double exponent = v.stiffness * max_overlap / v.force;  // d ln F / d ln δ of the virgin curve at δ_m
+        const double rho = std::min(std::max(fitted, 1.0 - (1.5 - 0.5 * w) / exponent), RATHBONE2_RHO_MAX);
+        const double residual = rho * max_overlap, recovery = max_overlap - residual;
+        const double root_recovery = std::sqrt(recovery);
+        return State{residual, w * max_force / (recovery * recovery),
+                     (1.0 + w) * max_force / (recovery * root_recovery)};
+    }
+
+    // Set 1: (δ_res, A, B) of the unloading branch from a yielded maximum (x_m > 1).
+    static State turning_point1(const Parameters& p, double radius, double max_overlap, double max_force) {
         const double xm = std::min(max_overlap / (p.yield_ratio * radius), p.fitted_max_ratio);
         const double geometric = p.epsilon * xm * std::sqrt(xm);  // ε x_m^{3/2}
         const double rho = p.residual_c * (1.0 - std::pow(xm, -p.residual_p)) * (1.0 - std::pow(xm, -p.residual_q)) *
@@ -163,17 +284,18 @@ struct Rathbone {
     static mask_t<T> state_valid(const Parameters& p, T radius, const std::array<T, state_size>& s) noexcept {
         using M = mask_t<T>;
         const M unloading = s[2] > 0.0;
-        const M virgin_valid = stored_force_valid(s[1], p.pair.effective_modulus, radius, s[0]) & (s[2] == 0.0);
+        const M virgin_valid =
+            stored_force_valid(s[1] * p.stored_force_scale, p.pair.effective_modulus, radius, s[0]) & (s[2] == 0.0);
         const M unloading_valid = stored_coefficient_valid(s[1]) & stored_coefficient_valid(s[2]);
         return stored_overlap_valid(s[0], radius) & ((unloading & unloading_valid) | ((!unloading) & virgin_valid)) &
                (!((s[2] == 0.0) & (s[1] > 0.0) & (s[0] == 0.0)));
     }
-    static std::string state_message(const Parameters&, double radius, const State& s) {
+    static std::string state_message(const Parameters& p, double radius, const State& s) {
         return std::string("(") + slot_names[0] + " = " + format_value(s[0]) + ", " + slot_names[1] + " = " +
                format_value(s[1]) + ", " + slot_names[2] + " = " + format_value(s[2]) +
                "): all finite and >= 0, slot 0 <= effective_radius = " + format_value(radius) +
-               " m, a maximum force <= the Hertz force at the maximum overlap, coefficients <= 1e200, and a force "
-               "needs an overlap";
+               " m, a maximum force <= " + (p.calibration == 2 ? format_value(1.0 / p.stored_force_scale) + " times " : std::string()) +
+               "the Hertz force at the maximum overlap, coefficients <= 1e200, and a force needs an overlap";
     }
 
     // Evaluates the virgin and the unloading curve for every contact and selects (the mode rule of the header
@@ -205,10 +327,24 @@ struct Rathbone {
         const T u = depth - s[0];
         const M on_unloading_curve = u > 0.0;
         const T recovery = choose(on_unloading_curve, u, zero), root_recovery = root(recovery);
-        const T unloading_force = recovery * (s[1] + s[2] * root_recovery);
-        const T unloading_stiffness = s[1] + 1.5 * s[2] * root_recovery;
-        // Re-loading past the maximum: the unloading curve rises above the virgin curve exactly at δ_m.
-        const M rejoin = unloading_mode & touching & on_unloading_curve & (virgin.force <= unloading_force);
+        T unloading_force = zero, unloading_stiffness = zero;
+        M rejoin = unloading_mode;
+        if (p.calibration == 2) {
+            // F = u^{3/2} (A − B √u), slot 1 = B, slot 2 = A. The branch peaks at √u = 0.75 A/B, far beyond δ_m; it
+            // rises above the virgin curve at δ_m, and re-loading rejoins the virgin curve there, or at the latest
+            // at √u = τ A/B, τ = W_MAX/(1 + W_MAX) (≥ √u_m for every w ≤ W_MAX, below the peak).
+            const T left = s[2] - s[1] * root_recovery;
+            unloading_force = recovery * root_recovery * left;
+            unloading_stiffness = root_recovery * (1.5 * s[2] - 2.0 * s[1] * root_recovery);
+            constexpr double tau = calibration::RATHBONE2_W_MAX / (1.0 + calibration::RATHBONE2_W_MAX);
+            rejoin = unloading_mode & touching & on_unloading_curve &
+                     ((virgin.force <= unloading_force) | (s[1] * root_recovery >= tau * s[2]));
+        } else {
+            unloading_force = recovery * (s[1] + s[2] * root_recovery);
+            unloading_stiffness = s[1] + 1.5 * s[2] * root_recovery;
+            // Re-loading past the maximum: the unloading curve rises above the virgin curve exactly at δ_m.
+            rejoin = unloading_mode & touching & on_unloading_curve & (virgin.force <= unloading_force);
+        }
         const M new_maximum = (!unloading_mode) & touching & (overlap >= s[0]);
         const M on_virgin = touching & ((!unloading_mode) | rejoin);
         const M unloading = touching & unloading_mode & (!rejoin) & on_unloading_curve;
