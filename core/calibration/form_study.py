@@ -11,7 +11,7 @@ with --final, after the choice, and only to report the errors of the final const
 fit_rathbone.py calls fit_set2() of this module to write the constants header.
 
 Law (calibration set 2), x = delta/delta_y, s = sqrt(x), t = max(s - 1, 0), eps = delta_y/R, Q = sqrt(delta/R):
-  virgin    F = F_y s^3 (1 + a t)/(1 + a t + b t^2 + d t^3) (1 + kappa Q)/(1 + g Q^2)
+  virgin    F = F_y s^3 (1 + a t)/(1 + a t + b t^2 + d t^3) (1 + kappa Q)/(1 + g Q^3)
   residual  rho = delta_res/delta_max = c (1 - x_h^-p)^n (1 + k eps x_h),  x_h = min(x_m, x_hold)
   unloading F = F_max r^1.5 (1 + w - w sqrt r), r = (delta - delta_res)/(delta_max - delta_res),
             w = w_inf (1 - x_h^-q) (1 - k_w sqrt(eps x_h)) clipped to [0, W_MAX]
@@ -82,7 +82,7 @@ def virgin(p, x):
     den = num + b * t * t + d * t ** 3
     shape = num / den
     q = np.sqrt(p['eps']) * np.minimum(s, math.sqrt(RATIO_HOLD / p['eps']))   # held beyond delta/R = RATIO_HOLD
-    size = (1.0 + p['kappa'] * q) / (1.0 + p['g'] * q * q)
+    size = (1.0 + p['kappa'] * q) / (1.0 + p['g'] * q ** 3)
     return x * s * shape * size
 
 
@@ -286,7 +286,7 @@ def write_header(C, path, provenance):
          '// Coefficient P = P_C0 + P_CY Y + P_CNU (nu - 0.3), Y = 10 sqrt(eps), eps = delta_y/R of the sphere on a flat,',
          '// evaluated with Y clamped to [0, Y_MAX] and nu to [NU_MIN, NU_MAX]. x = delta/delta_y, s = sqrt x,',
          '// t = max(s - 1, 0), Q = sqrt(eps min(x, RATIO_HOLD/eps)):',
-         '//   virgin    F = F_y s^3 (1 + a t)/(1 + a t + b t^2 + d t^3) (1 + kappa Q)/(1 + g Q^2)',
+         '//   virgin    F = F_y s^3 (1 + a t)/(1 + a t + b t^2 + d t^3) (1 + kappa Q)/(1 + g Q^3)',
          '//   residual  rho = min(c (1 - x_h^-p)^n (1 + k eps x_h), RHO_MAX), x_h = min(x_m, X_HOLD_MAX, RATIO_HOLD/eps)',
          '//   unloading F = F_max r^1.5 (1 + w - w sqrt r), w = clamp(w_inf (1 - x_h^-q)(1 - k_w sqrt(eps x_h)), 0, W_MAX)',
          '// See core/calibration/README.md and the law, core/include/epcontact/core/laws/rathbone.hpp.',
@@ -415,7 +415,7 @@ VARIANTS = {
                  unl=dict(w_inf=ALL, q=NONE, k_w=NONE)),
     # the choice: each branch's trend set is the one of least worst-case CV error of that branch (loading trend,
     # residual, unloading shape) among those tried (the table in core/calibration/README.md)
-    'chosen': dict(load=dict(a=ALL, b=ONLY_Y, d=ONLY_Y, kappa=NONE, g=ONLY_Y),
+    'chosen': dict(load=dict(a=ALL, b=ONLY_Y, d=ONLY_Y, kappa=ALL, g=ONLY_Y),
                    res=dict(c=ALL, p=NONE, n=NONE, k=ONLY_Y),
                    unl=dict(w_inf=ONLY_NU, q=NONE, k_w=ONLY_Y)),
     'mid': dict(load=dict(a=ALL, b=ALL, d=ONLY_Y, kappa=ONLY_NU, g=NONE),

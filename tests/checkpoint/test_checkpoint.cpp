@@ -62,8 +62,15 @@ struct Continue : testing::TestWithParam<size_t> {
         int32_t id = 0;
         ASSERT_EQ(epc_law_from_name(r.law_name.c_str(), &id), EPC_OK) << epc_last_error();
         ASSERT_EQ(id, r.config.law) << r.law_name << " changed its id";
+        // A law whose constants were refitted since keeps those of 0.1.0 as `calibration` 1 (docs/state.md): the
+        // records were written with them, so they continue under them. (Parameter 0 = the default then meant them.)
+        epc_law_config config = r.config;
+        int32_t k = -1;
+        if (file().written_by == "0.1.0" && epc_law_parameter_index(config.law, "calibration", &k) == EPC_OK &&
+            (k >= config.parameter_count || config.parameters[k] == 0.0))
+            ASSERT_EQ(epc_law_config_set_parameter(&config, "calibration", 1.0), EPC_OK) << epc_last_error();
         epc_law* l = nullptr;
-        ASSERT_EQ(epc_law_create(&r.config, &l), EPC_OK) << epc_last_error();
+        ASSERT_EQ(epc_law_create(&config, &l), EPC_OK) << epc_last_error();
         law.reset(l);
         int64_t slots = -1;
         ASSERT_EQ(epc_law_state_size(law.get(), &slots), EPC_OK);

@@ -117,6 +117,9 @@ LawPtr make_law(int32_t law, const FemCase& fem, bool pair) {
     cfg.second_body = pair ? EPC_BODY_SPHERE : EPC_BODY_RIGID_FLAT;
     cfg.material1 = epc_material{fem.E, fem.nu, fem.sigma_y};
     cfg.material2 = cfg.material1;
+    // These suites compare with core/calibration/fem_data (the truncated-region, small-strain FEM): rathbone runs
+    // with the constants fitted to it, calibration 1 (the default, 2, is fitted to the whole-hemisphere FEM).
+    if (law == EPC_LAW_RATHBONE) EXPECT_EQ(epc_law_config_set_parameter(&cfg, "calibration", 1.0), EPC_OK) << epc_last_error();
     epc_law* handle = nullptr;
     EXPECT_EQ(epc_law_create(&cfg, &handle), EPC_OK) << epc_last_error();
     return LawPtr(handle);

@@ -398,7 +398,7 @@ TEST(DemWallRestitution, CliAgreesWithThisIntegration) {
         char command[1024];
         std::snprintf(command, sizeof command,
                       "'%s' restitution --law rathbone --youngs-modulus %.17g --poisson-ratio %.17g --yield-stress %.17g "
-                      "--radius %.17g --density %.17g --velocities %.17g%s",
+                      "--radius %.17g --density %.17g --velocities %.17g --parameter calibration=1%s",
                       EPC_CLI_PATH, fem.E, fem.nu, fem.sigma_y, fem.R, kDensity, v,
                       pair ? " --second-body sphere" : "");
         FILE* out = popen(command, "r");

@@ -12,6 +12,7 @@ add_executable(epc_law_tests
   test_luding.cpp
   test_invariants.cpp
   test_rathbone.cpp
+  test_rathbone_hemisphere.cpp
   test_fem_table.cpp
   test_parameters.cpp
   test_time_step.cpp
@@ -19,5 +20,6 @@ add_executable(epc_law_tests
 target_link_libraries(epc_law_tests PRIVATE epcontact GTest::gtest_main)
 target_compile_options(epc_law_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(epc_law_tests PRIVATE EPC_FEM_DATA_DIR="${PROJECT_SOURCE_DIR}/core/calibration/fem_data"
+                                                  EPC_FEM_HEMISPHERE_DIR="${PROJECT_SOURCE_DIR}/core/calibration/fem_hemisphere"
                                                   EPC_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 gtest_discover_tests(epc_law_tests PROPERTIES LABELS "laws" DISCOVERY_TIMEOUT 60)

@@ -11,8 +11,10 @@
 
 namespace epc_test {
 
-FemCase read_fem_case(const std::string& file) {
-    std::ifstream in(std::string(EPC_FEM_DATA_DIR) + "/" + file);
+FemCase read_fem_case(const std::string& file) { return read_fem_case(EPC_FEM_DATA_DIR, file); }
+
+FemCase read_fem_case(const std::string& folder, const std::string& file) {
+    std::ifstream in(folder + "/" + file);
     EXPECT_TRUE(in.good()) << file;
     FemCase c;
     std::string line;

@@ -23,5 +23,7 @@ struct FemCase {
 
 // Reads `file` from EPC_FEM_DATA_DIR; a missing or unreadable file fails the calling test (and returns no rows).
 FemCase read_fem_case(const std::string& file);
+// The same from another folder (core/calibration/fem_hemisphere: EPC_FEM_HEMISPHERE_DIR).
+FemCase read_fem_case(const std::string& folder, const std::string& file);
 
 }  // namespace epc_test

@@ -1,5 +1,7 @@
-// The Rathbone-type law against the FEM it was calibrated on, on the HELD-OUT cases (not used by the fit):
-// core/calibration/fem_data/r200_nu30.csv and r300_nu25.csv (CalculiX, sphere on a rigid flat). The law is driven
+// The Rathbone-type law with `calibration` 1 (the constants of 0.1.0) against the FEM those constants were
+// calibrated on, on its HELD-OUT cases (not used by that fit): core/calibration/fem_data/r200_nu30.csv and
+// r300_nu25.csv (CalculiX, truncated sphere on a rigid flat, small strain). The default constants (calibration 2,
+// the whole-hemisphere FEM) are tested in test_rathbone_hemisphere.cpp. The law is driven
 // along the FEM's own overlap path through the handle. Tolerances follow the FEM's resolution: the raw FEM force
 // carries a sawtooth of up to ~1–2 % as the contact edge crosses elements (core/calibration/README.md), so loading is
 // judged at 3 % raw; residual overlaps at 3 %. Unloading and re-loading are judged by their shape, each curve
@@ -45,7 +47,7 @@ void check_held_out_case(const std::string& file) {
     ASSERT_EQ(fem.header.at("role"), "holdout") << file;
     const double E = fem.number("E_Pa"), nu = fem.number("nu"), sy = fem.number("sigma_y_Pa"), R = fem.number("R_m");
     lawref::Pair flat{{E, nu, sy}, true, {0, 0, 0}};
-    auto law = lawref::make_law(EPC_LAW_RATHBONE, flat);
+    auto law = lawref::make_law(EPC_LAW_RATHBONE, flat, {1.0});  // calibration 1
     auto contact = lawref::make_contact(law.get(), R);
     const double dy = lawref::scales(law.get(), R).yield_overlap;
     EXPECT_NEAR(dy, fem.number("delta_y_m"), 1e-9 * dy);  // the FEM and the law agree on Eq. 2
@@ -113,8 +115,8 @@ void check_held_out_case(const std::string& file) {
 TEST(RathboneAgainstFem, HeldOutCaseE200Nu030) { check_held_out_case("r200_nu30.csv"); }
 TEST(RathboneAgainstFem, HeldOutCaseE300Nu025) { check_held_out_case("r300_nu25.csv"); }
 
-TEST(Rathbone, IsHertzUpToYieldAndC1There) {
-    auto law = lawref::make_law(EPC_LAW_RATHBONE, lawref::steel_on_flat());
+TEST(Rathbone, IsHertzUpToYieldAndC1There) {  // calibration 1: Hertz below yield (set 2 adds a finite-sphere term)
+    auto law = lawref::make_law(EPC_LAW_RATHBONE, lawref::steel_on_flat(), {1.0});
     const double R = 5e-3, dy = lawref::scales(law.get(), R).yield_overlap;
     const double Es = 210e9 / (1 - 0.09);
     auto c = lawref::make_contact(law.get(), R);

@@ -6,7 +6,7 @@
 // Coefficient P = P_C0 + P_CY Y + P_CNU (nu - 0.3), Y = 10 sqrt(eps), eps = delta_y/R of the sphere on a flat,
 // evaluated with Y clamped to [0, Y_MAX] and nu to [NU_MIN, NU_MAX]. x = delta/delta_y, s = sqrt x,
 // t = max(s - 1, 0), Q = sqrt(eps min(x, RATIO_HOLD/eps)):
-//   virgin    F = F_y s^3 (1 + a t)/(1 + a t + b t^2 + d t^3) (1 + kappa Q)/(1 + g Q^2)
+//   virgin    F = F_y s^3 (1 + a t)/(1 + a t + b t^2 + d t^3) (1 + kappa Q)/(1 + g Q^3)
 //   residual  rho = min(c (1 - x_h^-p)^n (1 + k eps x_h), RHO_MAX), x_h = min(x_m, X_HOLD_MAX, RATIO_HOLD/eps)
 //   unloading F = F_max r^1.5 (1 + w - w sqrt r), w = clamp(w_inf (1 - x_h^-q)(1 - k_w sqrt(eps x_h)), 0, W_MAX)
 // See core/calibration/README.md and the law, core/include/epcontact/core/laws/rathbone.hpp.
@@ -21,20 +21,20 @@ inline constexpr double RATHBONE2_RATIO_HOLD = 0.14999999999999999;
 inline constexpr double RATHBONE2_X_HOLD_MAX = 225;
 inline constexpr double RATHBONE2_RHO_MAX = 0.94999999999999996;
 inline constexpr double RATHBONE2_W_MAX = 0.59999999999999998;
-inline constexpr double RATHBONE2_LOAD_A_C0 = 1.9083782662766795;
-inline constexpr double RATHBONE2_LOAD_A_CY = -1.5299509008079286;
-inline constexpr double RATHBONE2_LOAD_A_CNU = -1.0924898205749658;
-inline constexpr double RATHBONE2_LOAD_B_C0 = 0.27361911685462703;
-inline constexpr double RATHBONE2_LOAD_B_CY = -0.20048360183094768;
+inline constexpr double RATHBONE2_LOAD_A_C0 = 1.6308442517279242;
+inline constexpr double RATHBONE2_LOAD_A_CY = -1.3405928481171645;
+inline constexpr double RATHBONE2_LOAD_A_CNU = -0.97178195862621153;
+inline constexpr double RATHBONE2_LOAD_B_C0 = 0.23598645138660068;
+inline constexpr double RATHBONE2_LOAD_B_CY = -0.13458203532115748;
 inline constexpr double RATHBONE2_LOAD_B_CNU = 0;
-inline constexpr double RATHBONE2_LOAD_D_C0 = 2.2131031661448721e-25;
-inline constexpr double RATHBONE2_LOAD_D_CY = 0.0083256745934333735;
+inline constexpr double RATHBONE2_LOAD_D_C0 = 2.5898686315723874e-20;
+inline constexpr double RATHBONE2_LOAD_D_CY = 0.0039025144270037359;
 inline constexpr double RATHBONE2_LOAD_D_CNU = 0;
-inline constexpr double RATHBONE2_LOAD_KAPPA_C0 = 0.4940400479170905;
-inline constexpr double RATHBONE2_LOAD_KAPPA_CY = 0;
-inline constexpr double RATHBONE2_LOAD_KAPPA_CNU = 0;
-inline constexpr double RATHBONE2_LOAD_G_C0 = 3.6337480144562044;
-inline constexpr double RATHBONE2_LOAD_G_CY = -2.7955461142142473;
+inline constexpr double RATHBONE2_LOAD_KAPPA_C0 = 0.27572894538676024;
+inline constexpr double RATHBONE2_LOAD_KAPPA_CY = 0.14239697643863808;
+inline constexpr double RATHBONE2_LOAD_KAPPA_CNU = 0.10928417243729578;
+inline constexpr double RATHBONE2_LOAD_G_C0 = 10.59695324688265;
+inline constexpr double RATHBONE2_LOAD_G_CY = -11.252099320032171;
 inline constexpr double RATHBONE2_LOAD_G_CNU = 0;
 inline constexpr double RATHBONE2_RES_C_C0 = 1.04384662595403;
 inline constexpr double RATHBONE2_RES_C_CY = 0.21666005035653788;

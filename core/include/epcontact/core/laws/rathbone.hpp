@@ -1,36 +1,60 @@
 // Rathbone-type elastic–plastic law: the structure of Rathbone, Marigo, Dini & van Wachem (2015, Powder Technol.)
 // — Hertz to yield, a non-linear elastic–plastic loading branch, elastic unloading on a flattened contact with a
 // residual overlap, re-loading along the unloading branch back to the maximum — rebuilt BY THE PAPER'S METHOD with
-// OUR constants: fitted to CalculiX FEM of an elastic–perfectly plastic sphere on a rigid flat
-// (core/calibration/: fem_grid.py, fit_rathbone.py, README.md; constants in the generated
-// calibration/rathbone_calibration.hpp). The paper's own equations and constants are not available to us; nothing
-// here is theirs.
+// OUR forms and constants, fitted to CalculiX FEM of an elastic–perfectly plastic sphere on a rigid flat
+// (core/calibration/README.md). The paper's own equations and constants are not available to us; nothing here is
+// theirs.
 //
-// With x = δ/δ_y, s = √x, t = s − 1 (δ_y, F_y of Eq. 2 with the project's p_y):
+// Parameter 0, `calibration`, selects the constants and, with them, the forms: 0 the newest (= 2); 1 those of
+// version 0.1.0 (rathbone_calibration.hpp, fitted to the truncated-region small-strain FEM of fem_data/; kept bit
+// for bit, so that states saved by 0.1.0 continue as they would have); 2 the fit to the whole-hemisphere
+// finite-strain FEM with δ = the approach of the centre (rathbone_calibration_2.hpp, fem_hemisphere/).
+// Common: x = δ/δ_y, s = √x, t = s − 1 (δ_y, F_y of Eq. 2 with the project's p_y); ε = δ_y/R of the sphere-on-flat
+// problem of the body that yields first (yielding_body.hpp), E′ = E/(1−ν²). For a pair of spheres δ_y and F_y are
+// the pair's (E*, R*), and the fit's sphere is the yielding body with its own E′: exact for a sphere on a rigid flat
+// and for two identical spheres (the symmetric half problem), an interpolation for other pairs.
+// F = min(F_unloading, F_virgin): the unloading branch lies below the virgin curve below δ_m and above it beyond, so
+// re-loading retraces it up to δ_m and then continues on the virgin curve, without storing δ_m. The turning point
+// is evaluated once, at the first step below a yielded maximum (x_m > 1), with libm's pow.
+//
+// Calibration 1 (0.1.0):
 //   virgin loading, x ≤ 1:   F = F_y x^{3/2}                                  (Hertz)
 //                   x > 1:   F = F_y s³ (1 + a t) / (1 + a t + b t²)           (C¹ at x = 1, → linear in x)
-//   turning point (δ_m, F_m), x_m = δ_m/δ_y > 1 (evaluated once, at the first step below the maximum):
-//     ρ = c_r (1 − x_m^−p_r)(1 − x_m^−q_r)(1 + k_r ε x_m^{3/2}),  δ_res = ρ δ_m
+//   turning point: ρ = c_r (1 − x_m^−p_r)(1 − x_m^−q_r)(1 + k_r ε x_m^{3/2}),  δ_res = ρ δ_m
 //     w = clamp(w_∞ ρ/(w_k + ρ) (1 − k_w √(ε x_m^{3/2})), 0, 1),  u_m = δ_m − δ_res
 //     A = w F_m / u_m,  B = (1 − w) F_m / u_m^{3/2}
 //   unloading / re-loading, u = δ − δ_res:  F = u (A + B √u) for u > 0, else 0
-//     (= F_m r (w + (1 − w)√r), r = u/u_m: between a flat punch (linear) and Hertz on the flattened cap);
-//   F = min(F_unloading, F_virgin): the unloading branch lies below the virgin curve below δ_m and above it beyond,
-//   so re-loading retraces it up to δ_m and then continues on the virgin curve, without storing δ_m.
-// Parameters: a, b, c_r, … = c0 + c_λ (λ − λ_ref) + c_ν (ν − 0.3), λ = ln(E′/σ_y), and ε = (π p_y/(2E′))² = δ_y/R
-// of the sphere-on-flat problem, E′ = E/(1−ν²), of the body that yields first (yielding_body.hpp). For a pair
-// of spheres, δ_y and F_y are the pair's (E*, R*), and the fit's sphere is the yielding body with its own E′: exact
-// for a sphere on a rigid flat and for two identical spheres (the symmetric half problem), an interpolation for
-// other pairs. Range of the fit: E′/σ_y ≈ 100–2000 (50 to 9 δ_y), ν 0.2–0.4, δ ≤ 100 δ_y and δ/R ≤ 0.02. Beyond
-// the fitted maxima, ρ and w are held at their values at x_fit = clamp(0.03/ε, 2, 150) [our choice: 1.5 times the
-// edge of the FEM data, where ρ ≤ 0.8 for every calibrated material]: the loading
-// curve extrapolates smoothly, but the residual-overlap trend (1 + k_r ε x^{3/2}) would reach ρ = 1 — no elastic
-// recovery at all, then an unloading curve above the loading curve, i.e. energy created — near 400 δ_y for steel.
-// Contact radius: √(R* δ) on virgin loading (a_max² = R* δ_max, docs/physics.md "rathbone"); on unloading the elastic (Sneddon) relation
-// dF/dδ = 2E* a, which holds for the elastic unloading of any axisymmetric contact.
-// State (3 doubles; all zero = fresh):
+//     (= F_m r (w + (1 − w)√r), r = u/u_m: between a flat punch (linear) and Hertz on the flattened cap).
+//   Parameters P = c0 + c_λ (λ − λ_ref) + c_ν (ν − 0.3), λ = ln(E′/σ_y). Range of the fit: E′/σ_y ≈ 100–2000,
+//   ν 0.2–0.4, δ ≤ 100 δ_y and δ/R ≤ 0.02. Beyond the fitted maxima, ρ and w are held at their values at
+//   x_fit = clamp(0.03/ε, 2, 150) [our choice: 1.5 times the edge of the FEM data, where ρ ≤ 0.8 for every
+//   calibrated material]: else the residual-overlap trend would reach ρ = 1 — no elastic recovery, then an unloading
+//   curve above the loading curve, i.e. energy created — near 400 δ_y for steel. Far outside the λ range (a ≤ 0 or
+//   b ≤ 0) the law refuses the materials (unsupported).
+//
+// Calibration 2 (whole hemisphere, finite strain), with Q = √(δ/R) = √(ε x) held beyond δ/R = 0.15:
+//   virgin loading:  F = F_y s³ (1 + a t)/(1 + a t + b t² + d t³) · (1 + κ Q)/(1 + g Q³),  t = max(s − 1, 0)
+//     (below yield Hertz times the finite-sphere term that the centre approach carries, C¹ at yield; a, b > 0,
+//     d, g ≥ 0, so the denominator never vanishes; the curve rises up to δ = R* for every material)
+//   turning point, x_h = min(x_m, clamp(0.15/ε, 2, 225)) (the data end at δ/R = 0.1 or 150 δ_y):
+//     ρ = min(max(c (1 − x_h^−p)^n (1 + k ε x_h), 1 − (1.5 − w/2)/n_v), 0.95),  n_v = d ln F_v/d ln δ at δ_m
+//     w = clamp(w_∞ (1 − x_h^−q)(1 − k_w √(ε x_h)), 0, 0.6)
+//     (the middle term of ρ acts only just above yield: the branch must leave δ_m at least as steeply as the
+//     virgin curve, whose finite-sphere term makes it steeper than x^{3/2} there)
+//   unloading / re-loading: F = F_m r^{3/2} (1 + w − w √r) = u^{3/2} (A − B √u), A = (1 + w) F_m/u_m^{3/2},
+//     B = w F_m/u_m², for u > 0, else 0. This branch peaks at √u = 0.75 A/B (> 2 √u_m for w ≤ 0.6), so re-loading
+//     rejoins the virgin curve where F_virgin ≤ F_unloading or, at the latest, at √u = τ A/B, τ = 0.6/1.6
+//     (= √u_m for w = 0.6, beyond it for smaller w, below the peak): the fit's check (form_study.checks) shows the
+//     branch above the virgin curve from δ_m to there for every material, so re-loading leaves it at δ_m.
+//   Parameters P = P0 + P_Y Y + P_ν (ν − 0.3), Y = 10 √ε, with Y clamped to [0, 0.8] and ν to [0.15, 0.45]
+//   (outside: the coefficients of the box's edge; ε itself stays the material's). Fitted on E/σ_y 30–3000, ν
+//   0.15–0.45, δ ≤ min(150 δ_y, 0.1 R).
+// Contact radius: √(R* δ) on virgin loading (a_max² = R* δ_max, docs/physics.md "rathbone"); on unloading the
+// elastic (Sneddon) relation dF/dδ = 2E* a, which holds for the elastic unloading of any axisymmetric contact.
+// State (3 doubles; all zero = fresh; the same slot names for both calibrations, docs/state.md):
 //   virgin mode    (slot 2 == 0): slot 0 = δ_m, slot 1 = F_m
-//   unloading mode (slot 2 >  0): slot 0 = δ_res, slot 1 = A, slot 2 = B
+//   unloading mode (slot 2 >  0): slot 0 = δ_res; calibration 1: slot 1 = A [N/m], slot 2 = B [N/m^1.5];
+//                                 calibration 2: slot 1 = B [N/m²] (0 when w = 0), slot 2 = A [N/m^1.5]
 #pragma once
 
 #include <algorithm>
@@ -77,7 +101,7 @@ struct Rathbone {
         double a, b, d;             // virgin shape (1 + a t)/(1 + a t + b t² + d t³)
         double size_q;              // √ε: Q = √(δ/R) = √ε s of the sphere-on-flat problem
         double size_s_hold;         // s beyond which Q is held (δ/R = RATIO_HOLD)
-        double kappa, g;            // size factor (1 + κ Q)/(1 + g Q²)
+        double kappa, g;            // size factor (1 + κ Q)/(1 + g Q³)
         double res_c, res_p, res_n, res_k_eps;  // ρ = c (1 − x_h^−p)^n (1 + k ε x_h)
         double w_inf, w_q, w_k;     // w = w_inf (1 − x_h^−q)(1 − k_w √(ε x_h))
         double x_hold;              // x_h = min(x_m, x_hold)
@@ -168,7 +192,7 @@ struct Rathbone {
         q.size_q = std::sqrt(eps);
         q.size_s_hold = std::sqrt(RATHBONE2_RATIO_HOLD / eps);
         q.x_hold = std::clamp(RATHBONE2_RATIO_HOLD / eps, 2.0, RATHBONE2_X_HOLD_MAX);
-        // (1 + κ Q)/(1 + g Q²) <= 1 + κ Q <= 1 + κ √RATIO_HOLD and the shape factor is <= 1: F <= that times Hertz.
+        // (1 + κ Q)/(1 + g Q³) <= 1 + κ Q <= 1 + κ √RATIO_HOLD and the shape factor is <= 1: F <= that times Hertz.
         p.stored_force_scale = 1.0 / (1.0 + q.kappa * std::sqrt(RATHBONE2_RATIO_HOLD));
         // The generator checks these over the whole box (form_study.checks); kept here as the law's own guard.
         if (!(q.a > 0.0 && q.b > 0.0 && q.d >= 0.0 && q.g >= 0.0 && q.kappa >= 0.0 && q.res_c > 0.0 && q.res_p > 0.0 &&
@@ -210,8 +234,8 @@ struct Rathbone {
         return r;
     }
 
-    // Set 2: F = F_y s³ N/D, N = (1 + a t)(1 + κ Q), D = (1 + a t + b t² + d t³)(1 + g Q²), Q = √ε min(s, s_hold):
-    // one square root and two divisions (x and 1/D), as set 1. Below yield t = 0 and F = F_Hertz (1 + κ Q)/(1 + g Q²).
+    // Set 2: F = F_y s³ N/D, N = (1 + a t)(1 + κ Q), D = (1 + a t + b t² + d t³)(1 + g Q³), Q = √ε min(s, s_hold):
+    // one square root and two divisions (x and 1/D), as set 1. Below yield t = 0 and F = F_Hertz (1 + κ Q)/(1 + g Q³).
     template <class T>
     static Loading<T> loading2(const Parameters& p, T radius, T overlap) {
         const Set2& c = p.set2;
@@ -222,13 +246,13 @@ struct Rathbone {
         const T q = c.size_q * choose(held, T(c.size_s_hold), s);
         const T dq = choose(held, zero, T(c.size_q));  // dQ/ds
         const T shape_num = 1.0 + c.a * t, shape_den = shape_num + t * t * (c.b + c.d * t);
-        const T size_num = 1.0 + c.kappa * q, size_den = 1.0 + c.g * q * q;
+        const T size_num = 1.0 + c.kappa * q, size_den = 1.0 + c.g * q * q * q;
         const T num = shape_num * size_num, inverse_den = 1.0 / (shape_den * size_den);
         const T shape = num * inverse_den;
         // dN/ds and dD/ds (dt/ds = 1 above yield, 0 below).
         const T da = choose(yielded, T(c.a), zero);
         const T dnum = da * size_num + shape_num * c.kappa * dq;
-        const T dden = (da + t * (2.0 * c.b + 3.0 * c.d * t)) * size_den + shape_den * 2.0 * c.g * q * dq;
+        const T dden = (da + t * (2.0 * c.b + 3.0 * c.d * t)) * size_den + shape_den * 3.0 * c.g * q * q * dq;
         const T dshape = (dnum - shape * dden) * inverse_den;
         Loading<T> r{};
         r.contact_radius = radius * p.root_yield_ratio * s;
