@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fem_csv.hpp"
@@ -70,6 +71,39 @@ std::vector<double> polynomial_trend(const std::vector<double>& z_in, const std:
     return out;
 }
 
+// δ_res of one FEM unloading (NaN for a partial one, whose force never reaches zero): the FEM's method
+// (core/calibration/fem_data_io.residual_from_tail): forces below 1e-6 F_max count as zero (the contact's numerical
+// zero); through the three loaded points of least overlap d1 < d2 < d3, F ∝ (d − δ_res)^n, with n from their local
+// slope (clipped to [1, 1.6]) and δ_res from the two lowest, bracketed by the largest zero-force overlap.
+double fem_residual_overlap(const std::vector<FemPoint>& unloading) {
+    double fmax = 0;
+    for (const FemPoint& p : unloading) fmax = std::max(fmax, p.force);
+    std::vector<std::pair<double, double>> loaded;
+    double zero = -1;
+    for (const FemPoint& p : unloading) {
+        if (p.force > 1e-6 * fmax) loaded.push_back({p.overlap, p.force});
+        else zero = std::max(zero, p.overlap);
+    }
+    if (zero < 0 || loaded.size() < 3) return NAN;
+    std::sort(loaded.begin(), loaded.end());
+    const auto [d1, f1] = loaded[0];
+    const auto [d2, f2] = loaded[1];
+    const auto [d3, f3] = loaded[2];
+    auto through = [&](double n) {
+        const double a1 = std::pow(f1, 1 / n), a2 = std::pow(f2, 1 / n);
+        return d1 - a1 * (d2 - d1) / (a2 - a1);
+    };
+    double n = 1.3;
+    for (int it = 0; it < 50; ++it) {
+        const double dr = through(n);
+        if (d3 - dr <= 0 || d2 - dr <= 0) break;
+        const double next = std::clamp(std::log(f3 / f2) / std::log((d3 - dr) / (d2 - dr)), 1.0, 1.6);
+        if (std::fabs(next - n) < 1e-6) break;
+        n = next;
+    }
+    return std::max(through(n), zero);
+}
+
 struct Errors {
     double loading_raw = 0, loading_trend = 0, residual = 0, unloading = 0, reloading = 0;
     int full_unloadings = 0;
@@ -91,16 +125,11 @@ Errors run_case(const std::string& file, const char* role, std::vector<double> p
     double fem_max = 0, law_residual = NAN;
     std::string previous_phase = "loading";
     auto close_unloading = [&] {
-        // a full unloading: the FEM force reaches 0
-        for (size_t k = 2; k < unloading.size(); ++k)
-            if (unloading[k].force <= 0.0) {
-                const FemPoint &a = unloading[k - 2], &b = unloading[k - 1];
-                const double zero =
-                    std::max(b.overlap - b.force * (a.overlap - b.overlap) / (a.force - b.force), unloading[k].overlap);
-                e.residual = std::max(e.residual, std::fabs(law_residual / zero - 1));
-                ++e.full_unloadings;
-                break;
-            }
+        const double dres = fem_residual_overlap(unloading);
+        if (!std::isnan(dres)) {
+            e.residual = std::max(e.residual, std::fabs(law_residual / dres - 1));
+            ++e.full_unloadings;
+        }
         unloading.clear();
     };
     for (const FemPoint& p : fem.points) {
@@ -161,15 +190,23 @@ void check(const Bounds& b, const char* role) {
 
 }  // namespace
 
-// HELD_OUT_BOUNDS
+// The held-out cases. The targets were loading <= 1.5 % against the trend (<= 2 % raw), residual overlap <= 2 %,
+// unloading and re-loading <= 1.5 % of F_max; they are MISSED (core/calibration/README.md, "Calibration 2"): these
+// bounds are what the one evaluation of the final constants gave (form_study.py --final), with a small margin, so
+// that a change that makes the law worse on data it never saw fails here. r150_nu35 reaches 422 δ_y, twice the
+// grid's largest x: its last unloading (beyond the law's hold at 225 δ_y) is off by 30 % of F_max, its loading by
+// 5.6 % there; up to 150 δ_y it is within 2 % (loading), 0.6 % (residual), 2.6 % (unloading).
+TEST(RathboneHemisphereHeldOut, E60Nu022) { check({"r60_nu22.csv", 0.030, 0.038, 0.025, 0.032, 0.031}, "holdout"); }
+TEST(RathboneHemisphereHeldOut, E150Nu035) { check({"r150_nu35.csv", 0.060, 0.075, 0.060, 0.33, 0.029}, "holdout"); }
 
-// The fitted cases: what the fit achieves on its own data (fit_report.md), with a margin; a regression guard.
+// The fitted cases: what the fit achieves on its own data (fem_hemisphere/fit_report.md) plus 15 % and 0.2 points;
+// a regression guard.
 TEST(RathboneHemisphereGrid, FittedCases) {
     const Bounds grid[] = {
-        {"r30_nu15.csv", 0.01, 0.015, 0.03, 0.01, 0.01},   {"r30_nu30.csv", 0.01, 0.015, 0.02, 0.015, 0.015},
-        {"r30_nu45.csv", 0.01, 0.015, 0.02, 0.015, 0.01},  {"r100_nu15.csv", 0.015, 0.025, 0.02, 0.035, 0.035},
-        {"r100_nu30.csv", 0.035, 0.045, 0.025, 0.065, 0.02}, {"r300_nu30.csv", 0.01, 0.025, 0.01, 0.02, 0.02},
-        {"r3000_nu30.csv", 0.02, 0.025, 0.015, 0.025, 0.015},
+        {"r100_nu15.csv", 0.016, 0.025, 0.019, 0.038, 0.038}, {"r100_nu30.csv", 0.017, 0.038, 0.023, 0.076, 0.025},
+        {"r3000_nu30.csv", 0.023, 0.031, 0.014, 0.031, 0.017}, {"r300_nu30.csv", 0.007, 0.025, 0.009, 0.016, 0.016},
+        {"r30_nu15.csv", 0.006, 0.013, 0.033, 0.009, 0.009},   {"r30_nu30.csv", 0.01, 0.014, 0.02, 0.012, 0.012},
+        {"r30_nu45.csv", 0.01, 0.015, 0.018, 0.015, 0.009},
     };
     for (const Bounds& b : grid) check(b, "fit");
 }

@@ -206,15 +206,14 @@ struct Rathbone {
         mask_t<T> yielded;  // x > 1: the plastic branch
     };
 
-    // Virgin curve at overlap ≥ 0: one square root and two divisions (x and 1/den). Written without branches:
-    // below yield t is clamped to 0, where shape = 1 and the form is Hertz's F_y x^{3/2} exactly. Lane-generic
-    // (kernels/lanes.hpp).
+    // Virgin curve at overlap ≥ 0 of the law's calibration (the same for every contact of a law). Written without
+    // branches: below yield t is clamped to 0. Lane-generic (kernels/lanes.hpp).
     template <class T>
     static Loading<T> loading(const Parameters& p, T radius, T overlap) {
         return p.calibration == 2 ? loading2(p, radius, overlap) : loading1(p, radius, overlap);
     }
 
-    // Set 1 (0.1.0): one square root and two divisions (x and 1/den).
+    // Set 1 (0.1.0): one square root and two divisions (x and 1/den); below yield shape = 1, Hertz's F_y x^{3/2}.
     template <class T>
     static Loading<T> loading1(const Parameters& p, T radius, T overlap) {
         const T x = overlap / (p.yield_ratio * radius), s = root(x);
@@ -302,7 +301,8 @@ struct Rathbone {
     // All finite and >= 0, and a force needs an overlap (& rather than &&: the batch's validation pass stays
     // branch-free).
     // Bounded as stored_state.hpp says: overlaps <= R*; in virgin mode F_m <= the Hertz force at δ_m (the rational
-    // loading curve lies below Hertz); in unloading mode A and B below the stored-coefficient bound.
+    // loading curve of calibration 1 lies below Hertz; that of calibration 2 below 1 + κ √0.15 times Hertz, the
+    // bound of its size term); in unloading mode both coefficients below the stored-coefficient bound.
     // Lane-generic (kernels/lanes.hpp).
     template <class T>
     static mask_t<T> state_valid(const Parameters& p, T radius, const std::array<T, state_size>& s) noexcept {
