@@ -13,7 +13,8 @@ fit_rathbone.py calls fit_set2() of this module to write the constants header.
 Law (calibration set 2), x = delta/delta_y, s = sqrt(x), t = max(s - 1, 0), eps = delta_y/R, Q = sqrt(delta/R):
   virgin    F = F_y s^3 (1 + a t)/(1 + a t + b t^2 + d t^3) (1 + kappa Q)/(1 + g Q^3)
   residual  rho = delta_res/delta_max = c (1 - x_h^-p)^n (1 + k eps x_h),  x_h = min(x_m, x_hold)
-  unloading F = F_max r^1.5 (1 + w - w sqrt r), r = (delta - delta_res)/(delta_max - delta_res),
+  unloading F = F_max S(delta)/S(delta_max) r^1.5 (1 + w - w sqrt r), r = (delta - delta_res)/(delta_max - delta_res),
+            S = (1 + kappa Q)/(1 + g Q^3) the size factor of the virgin curve,
             w = w_inf (1 - x_h^-q) (1 - k_w sqrt(eps x_h)) clipped to [0, W_MAX]
   every coefficient P = P0 + P_Y Y + P_nu (nu - 0.3), Y = 10 sqrt(eps).
 """
@@ -33,7 +34,7 @@ DATA = os.path.join(HERE, 'fem_hemisphere')
 RHO_MAX = 0.95       # upper bound of delta_res/delta_max (a safety clip; the fit stays below it, see the checks)
 Y_MAX = 0.8          # coefficients are evaluated with Y in [0, Y_MAX] (E/sigma_y >~ 28) and nu in [NU_MIN, NU_MAX]
 NU_MIN, NU_MAX = 0.15, 0.45
-W_MAX = 0.6          # largest linear share of the unloading branch (kernel rule: re-loading rejoins beyond it)
+W_MAX = 0.5          # largest linear share of the unloading branch (kernel rule: re-loading rejoins beyond it)
 X_HOLD_MAX = 225.0   # turning points beyond min(X_HOLD_MAX, RATIO_HOLD/eps) take rho and w from there
 RATIO_HOLD = 0.15    # delta/R of that hold: 1.5 times the top of the data (delta/R = 0.1)
 LOAD_KEYS = ('a', 'b', 'd', 'kappa', 'g')
@@ -72,6 +73,14 @@ def law_params(C, Y, nu, eps):
     return p
 
 
+def size_factor(p, x):
+    """The finite-sphere factor S = (1 + kappa Q)/(1 + g Q^3), Q = sqrt(delta/R), held beyond delta/R = RATIO_HOLD:
+    the virgin curve carries it, and so does the unloading branch, relative to its value at delta_max (so that an
+    unloading from just above yield retraces the virgin curve, as one from below yield does)."""
+    q = np.sqrt(p['eps']) * np.minimum(np.sqrt(np.asarray(x, float)), math.sqrt(RATIO_HOLD / p['eps']))
+    return (1.0 + p['kappa'] * q) / (1.0 + p['g'] * q ** 3)
+
+
 def virgin(p, x):
     """F/F_y and d(F/F_y)/dx at x = delta/delta_y (array)."""
     x = np.asarray(x, float)
@@ -95,11 +104,15 @@ def virgin_exponent(p, x):
 
 def turning(p, xm):
     """(rho, w) of a turning point at x_m > 1: the fitted relations, with rho raised where needed so that the
-    unloading branch leaves delta_max at least as steeply as the virgin curve (only just above yield, where the
-    virgin curve's finite-size term makes it steeper than x^1.5): 1.5 - w/2 >= n_v (1 - rho)."""
+    unloading branch leaves delta_max at least as steeply as the virgin curve: both carry the size factor S, so
+    1.5 - w/2 >= n (1 - rho) with n the local exponent of the virgin curve without S (<= 1.5; the floor is 0 at
+    x_m = 1 and acts only just above yield)."""
     rho = float(residual_ratio(p, xm))
     w = float(unload_w(p, xm))
-    floor = 1.0 - (1.5 - 0.5 * w) / virgin_exponent(p, xm)
+    h = 1e-6
+    n = virgin_exponent(p, xm) - (math.log(float(size_factor(p, xm * (1 + h)))) - math.log(
+        float(size_factor(p, xm * (1 - h))))) / (math.log(1 + h) - math.log(1 - h))
+    floor = 1.0 - (1.5 - 0.5 * w) / n
     return min(max(rho, floor), RHO_MAX), w
 
 
@@ -127,7 +140,7 @@ def path(p, x):
         if mode == 1:
             u = xi - res
             if u > 0:
-                fu = u * math.sqrt(u) * (A - B * math.sqrt(u))
+                fu = float(size_factor(p, xi)) * u * math.sqrt(u) * (A - B * math.sqrt(u))
                 fv = float(virgin(p, xi))
                 if fv <= fu or B * math.sqrt(u) >= tau * A:
                     mode = 0
@@ -146,11 +159,12 @@ def path(p, x):
             rho, w = turning(p, xm)
             res = rho * xm
             um = xm - res
-            A = fm * (1.0 + w) / um ** 1.5
-            B = fm * w / um ** 2
+            sm = float(size_factor(p, xm))
+            A = fm * (1.0 + w) / (sm * um ** 1.5)
+            B = fm * w / (sm * um ** 2)
             mode = 1
             u = xi - res
-            out.append(u * math.sqrt(u) * (A - B * math.sqrt(u)) if u > 0 else 0.0)
+            out.append(float(size_factor(p, xi)) * u * math.sqrt(u) * (A - B * math.sqrt(u)) if u > 0 else 0.0)
         else:
             out.append(float(virgin(p, xi)))
     return np.array(out)
@@ -233,11 +247,16 @@ def fit_residual(cases, masks):
     return _unpack(layout, r.x)
 
 
-def fit_unloading(cases, masks):
-    """w on the FEM unloading branches (with the FEM delta_res and F_max: the shape alone)."""
+def fit_unloading(cases, masks, C_load):
+    """w on the FEM unloading branches (with the FEM delta_res and F_max: the shape alone), the branch carrying the
+    size factor of the fitted virgin curve, S(delta)/S(delta_max)."""
     layout, n = _pack(masks)
     data = []
     for c in cases:
+        pr = c['props']
+        pl = {k: coefficient(C_load, k, min(max(pr['Y'], 0.0), Y_MAX), min(max(pr['nu'], NU_MIN), NU_MAX))
+              for k in LOAD_KEYS}
+        pl['eps'] = pr['eps']
         for u in unloadings(c):
             s = u['seg']
             dm, Fm, dr = s['dmax'], s['Fmax'], s['dres']
@@ -245,16 +264,17 @@ def fit_unloading(cases, masks):
             r = (s['ud'][pos] - dr) / (dm - dr)
             g = s['uF'][pos] / Fm
             ok = r > 0
-            data.append((c['props'], u['xm'], r[ok], g[ok]))
+            ratio = size_factor(pl, s['ud'][pos][ok] / pr['dy']) / size_factor(pl, dm / pr['dy'])
+            data.append((pr, u['xm'], r[ok], g[ok], ratio))
     start = dict(w_inf=0.5, q=1.0, k_w=1.0)
 
     def res(v):
         C = _unpack(layout, v)
         out = []
-        for pr, xm, r, g in data:
+        for pr, xm, r, g, ratio in data:
             p = {k: coefficient(C, k, pr['Y'], pr['nu']) for k in UNL_KEYS}
             p['eps'] = pr['eps']; p['x_hold'] = 1e300
-            out.append((unload_shape(unload_w(p, xm), r) - g) / math.sqrt(len(r)))
+            out.append((ratio * unload_shape(unload_w(p, xm), r) - g) / math.sqrt(len(r)))
         return np.concatenate(out)
     v0 = np.zeros(n)
     for k, idx in layout.items():
@@ -267,7 +287,7 @@ def fit_all(cases, variant):
     C = {}
     C.update(fit_loading(cases, variant['load']))
     C.update(fit_residual(cases, variant['res']))
-    C.update(fit_unloading(cases, variant['unl']))
+    C.update(fit_unloading(cases, variant['unl'], C))
     return C
 
 
@@ -288,7 +308,8 @@ def write_header(C, path, provenance):
          '// t = max(s - 1, 0), Q = sqrt(eps min(x, RATIO_HOLD/eps)):',
          '//   virgin    F = F_y s^3 (1 + a t)/(1 + a t + b t^2 + d t^3) (1 + kappa Q)/(1 + g Q^3)',
          '//   residual  rho = min(c (1 - x_h^-p)^n (1 + k eps x_h), RHO_MAX), x_h = min(x_m, X_HOLD_MAX, RATIO_HOLD/eps)',
-         '//   unloading F = F_max r^1.5 (1 + w - w sqrt r), w = clamp(w_inf (1 - x_h^-q)(1 - k_w sqrt(eps x_h)), 0, W_MAX)',
+         '//   unloading F = F_max S(delta)/S(delta_max) r^1.5 (1 + w - w sqrt r), S = (1 + kappa Q)/(1 + g Q^3),',
+         '//             w = clamp(w_inf (1 - x_h^-q)(1 - k_w sqrt(eps x_h)), 0, W_MAX)',
          '// See core/calibration/README.md and the law, core/include/epcontact/core/laws/rathbone.hpp.',
          '#pragma once', '', 'namespace epcontact::calibration {', '',
          'inline constexpr double RATHBONE2_Y_MAX = %.17g;' % Y_MAX,
@@ -333,10 +354,12 @@ def checks(C, ratios=(25.0, 30.0, 60.0, 100.0, 300.0, 1000.0, 3000.0, 1e4)):
                     bad.append('rho %g w %g at E/sy %g nu %g x_m %g' % (rho, w, ratio, nu, xm))
                     continue
                 fm = float(virgin(p, xm)); res = rho * xm; um = xm - res
-                A = fm * (1 + w) / um ** 1.5; B = fm * w / um ** 2
+                sm = float(size_factor(p, xm))
+                A = fm * (1 + w) / (sm * um ** 1.5); B = fm * w / (sm * um ** 2)
                 top = min((tau * A / B) ** 2 if B > 0 else 1e300, 1.0 / eps - res)
                 u = np.linspace(um, max(top, um), 200)[1:]
-                if len(u) and np.any(u ** 1.5 * (A - B * np.sqrt(u)) < virgin(p, u + res) * (1 - 1e-12)):
+                fu = size_factor(p, u + res) * u ** 1.5 * (A - B * np.sqrt(u))
+                if len(u) and np.any(fu < virgin(p, u + res) * (1 - 1e-12)):
                     bad.append('unloading below virgin beyond delta_max at E/sy %g nu %g x_m %g' % (ratio, nu, xm))
     return bad
 
@@ -373,7 +396,8 @@ def errors(C, c):
         sg = u['seg']
         dm, Fm, dr = sg['dmax'], sg['Fmax'], sg['dres']
         r = np.maximum((sg['ud'] - dr) / (dm - dr), 0.0)
-        shape.append(float(np.abs(unload_shape(float(unload_w(p, u['xm'])), r) - sg['uF'] / Fm).max()))
+        ratio = size_factor(p, np.maximum(sg['ud'], 0.0) / pr['dy']) / size_factor(p, u['xm'])
+        shape.append(float(np.abs(ratio * unload_shape(float(unload_w(p, u['xm'])), r) - sg['uF'] / Fm).max()))
     e['shape'] = max(shape) if shape else float('nan')
     e['residual'] = max(abs(v) for v in res) if res else float('nan')
     e['unloading'] = max(unl) if unl else float('nan')

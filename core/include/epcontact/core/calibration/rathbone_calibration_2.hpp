@@ -8,7 +8,8 @@
 // t = max(s - 1, 0), Q = sqrt(eps min(x, RATIO_HOLD/eps)):
 //   virgin    F = F_y s^3 (1 + a t)/(1 + a t + b t^2 + d t^3) (1 + kappa Q)/(1 + g Q^3)
 //   residual  rho = min(c (1 - x_h^-p)^n (1 + k eps x_h), RHO_MAX), x_h = min(x_m, X_HOLD_MAX, RATIO_HOLD/eps)
-//   unloading F = F_max r^1.5 (1 + w - w sqrt r), w = clamp(w_inf (1 - x_h^-q)(1 - k_w sqrt(eps x_h)), 0, W_MAX)
+//   unloading F = F_max S(delta)/S(delta_max) r^1.5 (1 + w - w sqrt r), S = (1 + kappa Q)/(1 + g Q^3),
+//             w = clamp(w_inf (1 - x_h^-q)(1 - k_w sqrt(eps x_h)), 0, W_MAX)
 // See core/calibration/README.md and the law, core/include/epcontact/core/laws/rathbone.hpp.
 #pragma once
 
@@ -20,7 +21,7 @@ inline constexpr double RATHBONE2_NU_MAX = 0.45000000000000001;
 inline constexpr double RATHBONE2_RATIO_HOLD = 0.14999999999999999;
 inline constexpr double RATHBONE2_X_HOLD_MAX = 225;
 inline constexpr double RATHBONE2_RHO_MAX = 0.94999999999999996;
-inline constexpr double RATHBONE2_W_MAX = 0.59999999999999998;
+inline constexpr double RATHBONE2_W_MAX = 0.5;
 inline constexpr double RATHBONE2_LOAD_A_C0 = 1.6308442517279242;
 inline constexpr double RATHBONE2_LOAD_A_CY = -1.3405928481171645;
 inline constexpr double RATHBONE2_LOAD_A_CNU = -0.97178195862621153;
@@ -48,14 +49,14 @@ inline constexpr double RATHBONE2_RES_N_CNU = 0;
 inline constexpr double RATHBONE2_RES_K_C0 = 0.63626146088137636;
 inline constexpr double RATHBONE2_RES_K_CY = 0.66602575336224568;
 inline constexpr double RATHBONE2_RES_K_CNU = 0;
-inline constexpr double RATHBONE2_UNL_W_INF_C0 = 0.57270567496995939;
+inline constexpr double RATHBONE2_UNL_W_INF_C0 = 0.66975613429613801;
 inline constexpr double RATHBONE2_UNL_W_INF_CY = 0;
-inline constexpr double RATHBONE2_UNL_W_INF_CNU = 0.052221581511865997;
-inline constexpr double RATHBONE2_UNL_Q_C0 = 0.495504350127007;
+inline constexpr double RATHBONE2_UNL_W_INF_CNU = 0.08225275081240771;
+inline constexpr double RATHBONE2_UNL_Q_C0 = 0.43421198555288854;
 inline constexpr double RATHBONE2_UNL_Q_CY = 0;
 inline constexpr double RATHBONE2_UNL_Q_CNU = 0;
-inline constexpr double RATHBONE2_UNL_K_W_C0 = 2.3800608307706921;
-inline constexpr double RATHBONE2_UNL_K_W_CY = -1.9493756393707533;
+inline constexpr double RATHBONE2_UNL_K_W_C0 = 3.0690268387324249;
+inline constexpr double RATHBONE2_UNL_K_W_CY = -2.5418206021557173;
 inline constexpr double RATHBONE2_UNL_K_W_CNU = 0;
 
 }  // namespace epcontact::calibration

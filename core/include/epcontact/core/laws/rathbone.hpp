@@ -37,15 +37,18 @@
 //     (below yield Hertz times the finite-sphere term that the centre approach carries, C¹ at yield; a, b > 0,
 //     d, g ≥ 0, so the denominator never vanishes; the curve rises up to δ = R* for every material)
 //   turning point, x_h = min(x_m, clamp(0.15/ε, 2, 225)) (the data end at δ/R = 0.1 or 150 δ_y):
-//     ρ = min(max(c (1 − x_h^−p)^n (1 + k ε x_h), 1 − (1.5 − w/2)/n_v), 0.95),  n_v = d ln F_v/d ln δ at δ_m
-//     w = clamp(w_∞ (1 − x_h^−q)(1 − k_w √(ε x_h)), 0, 0.6)
-//     (the middle term of ρ acts only just above yield: the branch must leave δ_m at least as steeply as the
-//     virgin curve, whose finite-sphere term makes it steeper than x^{3/2} there)
-//   unloading / re-loading: F = F_m r^{3/2} (1 + w − w √r) = u^{3/2} (A − B √u), A = (1 + w) F_m/u_m^{3/2},
-//     B = w F_m/u_m², for u > 0, else 0. This branch peaks at √u = 0.75 A/B (> 2 √u_m for w ≤ 0.6), so re-loading
-//     rejoins the virgin curve where F_virgin ≤ F_unloading or, at the latest, at √u = τ A/B, τ = 0.6/1.6
-//     (= √u_m for w = 0.6, beyond it for smaller w, below the peak): the fit's check (form_study.checks) shows the
-//     branch above the virgin curve from δ_m to there for every material, so re-loading leaves it at δ_m.
+//     ρ = min(max(c (1 − x_h^−p)^n (1 + k ε x_h), 1 − (1.5 − w/2)/n_m), 0.95),  n_m = d ln(F_v/S)/d ln δ at δ_m
+//     w = clamp(w_∞ (1 − x_h^−q)(1 − k_w √(ε x_h)), 0, 0.5)
+//     (the middle term of ρ is 0 at yield and acts only just above it: the branch must leave δ_m at least as
+//     steeply as the virgin curve)
+//   unloading / re-loading: F = F_m (S(δ)/S(δ_m)) r^{3/2} (1 + w − w √r) = S(δ) u^{3/2} (A − B √u),
+//     S = (1 + κ Q)/(1 + g Q³) the size factor of the virgin curve, A = (1 + w) F_m/(S_m u_m^{3/2}),
+//     B = w F_m/(S_m u_m²), for u > 0, else 0 (with S, an unloading from just above yield retraces the virgin
+//     curve as one from below yield does). u^{3/2}(A − B √u) peaks at √u = 0.75 A/B (> 2 √u_m for w ≤ 0.5), so
+//     re-loading rejoins the virgin curve where F_virgin ≤ F_unloading or, at the latest, at √u = τ A/B,
+//     τ = 0.5/1.5 (= √u_m for w = 0.5, beyond it for smaller w, below the peak): the fit's check
+//     (form_study.checks) shows the branch above the virgin curve from δ_m to there for every material, so
+//     re-loading leaves it at δ_m.
 //   Parameters P = P0 + P_Y Y + P_ν (ν − 0.3), Y = 10 √ε, with Y clamped to [0, 0.8] and ν to [0.15, 0.45]
 //   (outside: the coefficients of the box's edge; ε itself stays the material's). Fitted on E/σ_y 30–3000, ν
 //   0.15–0.45, δ ≤ min(150 δ_y, 0.1 R).
@@ -204,6 +207,7 @@ struct Rathbone {
     struct Loading {
         T force, stiffness, contact_radius;
         mask_t<T> yielded;  // x > 1: the plastic branch
+        T root_x, size, dsize;  // calibration 2 only: s = √x, the size factor S and dS/ds (0 for calibration 1)
     };
 
     // Virgin curve at overlap ≥ 0 of the law's calibration (the same for every contact of a law). Written without
@@ -258,6 +262,11 @@ struct Rathbone {
         r.force = p.yield_force_factor * radius * radius * x * s * shape;
         r.stiffness = p.yield_stiffness_factor * radius * s * (1.5 * shape + 0.5 * s * dshape);
         r.yielded = yielded;
+        // S = (1 + κ Q)/(1 + g Q³) and dS/ds, for the unloading branch (1/(1 + g Q³) = shape_den/D: no division).
+        const T inverse_size_den = shape_den * inverse_den;
+        r.root_x = s;
+        r.size = size_num * inverse_size_den;
+        r.dsize = (c.kappa - r.size * 3.0 * c.g * q * q) * dq * inverse_size_den;
         return r;
     }
 
@@ -266,10 +275,11 @@ struct Rathbone {
                                   : turning_point1(p, radius, max_overlap, max_force);
     }
 
-    // Set 2: (δ_res, B, A) of F = u^{3/2} (A − B √u) = F_m r^{3/2} (1 + w − w √r), from a yielded maximum. ρ is
-    // raised where needed so that the branch leaves δ_m at least as steeply as the virgin curve (just above yield
-    // only: there the size term makes the virgin curve steeper than x^{3/2}); then re-loading meets the virgin curve
-    // at δ_m again and rises above it beyond.
+    // Set 2: (δ_res, B, A) of F = S(δ) u^{3/2} (A − B √u) = F_m (S(δ)/S(δ_m)) r^{3/2} (1 + w − w √r), from a yielded
+    // maximum. The branch carries the virgin curve's size factor S, so an unloading from just above yield retraces
+    // the virgin curve (ρ → 0, w → 0 there). ρ is raised where needed so that the branch leaves δ_m at least as
+    // steeply as the virgin curve: 1.5 − w/2 ≥ n (1 − ρ), n = d ln(F_v/S)/d ln δ at δ_m (≤ 1.5; the bound is 0 at
+    // yield and acts only just above it); re-loading then meets the virgin curve at δ_m and rises above it beyond.
     static State turning_point2(const Parameters& p, double radius, double max_overlap, double max_force) {
         using namespace calibration;
         const Set2& c = p.set2;
@@ -278,12 +288,12 @@ struct Rathbone {
                                     0.0, RATHBONE2_W_MAX);
         const double fitted = c.res_c * std::pow(1.0 - std::pow(xm, -c.res_p), c.res_n) * (1.0 + c.res_k_eps * xm);
         const Loading<double> v = loading2(p, radius, max_overlap);
-        const double exponent = v.stiffness * max_overlap / v.force;  // d ln F / d ln δ of the virgin curve at δ_m
+        // d ln F_v/d ln δ minus d ln S/d ln δ = (dS/ds)(s/2)/S, at δ_m
+        const double exponent = v.stiffness * max_overlap / v.force - 0.5 * v.root_x * v.dsize / v.size;
         const double rho = std::min(std::max(fitted, 1.0 - (1.5 - 0.5 * w) / exponent), RATHBONE2_RHO_MAX);
         const double residual = rho * max_overlap, recovery = max_overlap - residual;
-        const double root_recovery = std::sqrt(recovery);
-        return State{residual, w * max_force / (recovery * recovery),
-                     (1.0 + w) * max_force / (recovery * root_recovery)};
+        const double root_recovery = std::sqrt(recovery), scaled = max_force / v.size;
+        return State{residual, w * scaled / (recovery * recovery), (1.0 + w) * scaled / (recovery * root_recovery)};
     }
 
     // Set 1: (δ_res, A, B) of the unloading branch from a yielded maximum (x_m > 1).
@@ -354,12 +364,15 @@ struct Rathbone {
         T unloading_force = zero, unloading_stiffness = zero;
         M rejoin = unloading_mode;
         if (p.calibration == 2) {
-            // F = u^{3/2} (A − B √u), slot 1 = B, slot 2 = A. The branch peaks at √u = 0.75 A/B, far beyond δ_m; it
-            // rises above the virgin curve at δ_m, and re-loading rejoins the virgin curve there, or at the latest
-            // at √u = τ A/B, τ = W_MAX/(1 + W_MAX) (≥ √u_m for every w ≤ W_MAX, below the peak).
-            const T left = s[2] - s[1] * root_recovery;
-            unloading_force = recovery * root_recovery * left;
-            unloading_stiffness = root_recovery * (1.5 * s[2] - 2.0 * s[1] * root_recovery);
+            // F = S(δ) u^{3/2} (A − B √u), slot 1 = B, slot 2 = A. The branch rises above the virgin curve at δ_m,
+            // and re-loading rejoins the virgin curve there, or at the latest at √u = τ A/B, τ = W_MAX/(1 + W_MAX)
+            // (≥ √u_m for every w ≤ W_MAX, below the peak of u^{3/2} (A − B √u) at √u = 0.75 A/B).
+            // F = S G, G = u^{3/2} (A − B √u); dF/dδ = S dG/du + G dS/ds / (2 s δ_y) (s > 0 wherever u > 0).
+            const T branch = recovery * root_recovery * (s[2] - s[1] * root_recovery);
+            const T dbranch = root_recovery * (1.5 * s[2] - 2.0 * s[1] * root_recovery);
+            const T ds_ddelta = 0.5 / (choose(virgin.root_x > 0.0, virgin.root_x, T(1.0)) * (p.yield_ratio * radius));
+            unloading_force = virgin.size * branch;
+            unloading_stiffness = virgin.size * dbranch + branch * virgin.dsize * ds_ddelta;
             constexpr double tau = calibration::RATHBONE2_W_MAX / (1.0 + calibration::RATHBONE2_W_MAX);
             rejoin = unloading_mode & touching & on_unloading_curve &
                      ((virgin.force <= unloading_force) | (s[1] * root_recovery >= tau * s[2]));
