@@ -200,38 +200,45 @@ TEST(Adhesion, ThorntonPullOffGrowsWithTheMaximumLoadAsThreeHalvesPiWRp) {
     }
 }
 
-// A thornton impact beyond yield: quasi-static energy balance along the adhesive curves, computed here from the
-// parametric JKR on the Hertz curve through each maximum (docs/physics.md): e² = W_returned / W_in.
+// A thornton impact beyond yield: quasi-static energy balance along the adhesive curves (docs/physics.md), computed
+// here from the parametric JKR: e² = W_returned / W_in. The work in is the law's own loading work plus the energy of
+// the JKR correction of the curve through the maximum, Φ(u_m; R_p) − Φ(0; R*), with u_m = a_m²/R_p and
+// Φ(u; R) = ∫_{δ_f}^{u} (F_JKR − F_Hertz) du (Simpson on the parametric curve minus Hertz's (8/15) E* √R u^{5/2});
+// the work returned is the JKR curve on R_p from the maximum to its end.
 TEST(Adhesion, ThorntonImpactRestitutionMatchesTheEnergyBalanceOfItsCurves) {
     const ref::Pair pair = soft_pair();
     const double R = 20e-6, mass = 1000 * 4.0 / 3.0 * M_PI * R * R * R, gamma = 0.02;
     const double E = pair.effective_modulus(), py = pair.yield_pressure(), w = 2 * gamma;
     const double dy = ref::yield_overlap(E, py, R);
-    // The loading force at a new maximum δ: JKR on R_p(δ) at the Hertz overlap a_m²/R_p, a_m = √(R* δ).
-    auto loading = [&](double d) {
-        if (d <= dy) return Jkr{E, w, R}.force_at(d);
-        const double f = ref::thornton_loading(E, py, R, d), rp = R * ref::hertz_force(E, R, d) / f;
-        return Jkr{E, w, rp}.force_at(R * d / rp);
+    const int n = 4000;
+    // ∫ F_JKR dδ along the curve on radius `rp` from its end a_f to a (Simpson in a, dδ/da of the parametric form).
+    auto jkr_work = [&](const Jkr& j, double a) {
+        const double a_f = j.end_radius();
+        double sum = 0;
+        for (int k = 0; k <= n; ++k) {
+            const double x = a_f + (a - a_f) * k / n;
+            const double dd_da = 2 * x / j.R - 0.5 * std::sqrt(2 * M_PI * j.w / (j.E * x));
+            sum += (k == 0 || k == n ? 1 : (k % 2 ? 4 : 2)) * j.force(x) * dd_da;
+        }
+        return sum * (a - a_f) / n / 3;
+    };
+    auto energy = [&](double rp, double u) {
+        const Jkr j{E, w, rp};
+        return jkr_work(j, j.radius_at(u)) - (u > 0 ? 8.0 / 15.0 * E * std::sqrt(rp) * std::pow(u, 2.5) : 0.0);
     };
     auto law = adhesive_law(EPC_LAW_THORNTON, pair, gamma);
     for (double x : {5.0, 20.0}) {
         const double dmax = x * dy;
-        const int n = 4000;
-        double w_in = 0;
+        double law_work = 0;  // Thornton's own loading work, Simpson
         for (int k = 0; k <= n; ++k)
-            w_in += (k == 0 || k == n ? 1 : (k % 2 ? 4 : 2)) * loading(dmax * k / n);
-        w_in *= dmax / n / 3;
+            law_work += (k == 0 || k == n ? 1 : (k % 2 ? 4 : 2)) * ref::thornton_loading(E, py, R, dmax * k / n);
+        law_work *= dmax / n / 3;
         const double fmax = ref::thornton_loading(E, py, R, dmax), rp = R * ref::hertz_force(E, R, dmax) / fmax;
-        const Jkr unload{E, w, rp};
         // The JKR contact at the maximum sits at the Hertz overlap u_m = a_m²/R_p = R* δ_m/R_p of that curve.
-        const double a_m = unload.radius_at(R * dmax / rp), a_f = unload.end_radius();
-        double w_out = 0;
-        for (int k = 0; k <= n; ++k) {
-            const double a = a_f + (a_m - a_f) * k / n, h = 1e-7 * a;
-            const double dd_da = (unload.overlap(a + h) - unload.overlap(a - h)) / (2 * h);
-            w_out += (k == 0 || k == n ? 1 : (k % 2 ? 4 : 2)) * unload.force(a) * dd_da;
-        }
-        w_out *= (a_m - a_f) / n / 3;
+        const double u_m = R * dmax / rp;
+        const double w_in = law_work + energy(rp, u_m) - energy(R, 0.0);
+        const Jkr unload{E, w, rp};
+        const double w_out = jkr_work(unload, unload.radius_at(u_m));
         const double v = std::sqrt(2 * w_in / mass);
         epc_impact_result r{};
         r.struct_size = sizeof r;
@@ -269,6 +276,190 @@ TEST(Adhesion, ClosedCyclesDissipateForEveryLaw) {
         // cycles dissipated.
         EXPECT_EQ(f_previous, 0.0) << "law " << id;
         EXPECT_GE(loop_work, -1e-9 * std::fabs(s.yield_force) * dy) << "law " << id;
+    }
+}
+
+// Materials from very soft to stiff, each with its particle radius and density (energy tests below). The first is the
+// very soft sphere on which walton_braun's impact used to gain energy (E = 1e5 Pa, R* = 1 mm).
+struct EnergyCase {
+    const char* name;
+    ref::Pair pair;
+    double radius, density;
+};
+std::vector<EnergyCase> energy_cases() {
+    return {{"very soft", ref::Pair{1e5, 0.3, 143, true, 0, 0, 0}, 1e-3, 1000},
+            {"polymer", ref::Pair{1e8, 0.3, 3e6, true, 0, 0, 0}, 20e-6, 1000},
+            {"aluminium", ref::Pair{70e9, 0.33, 1e8, true, 0, 0, 0}, 1e-3, 2700},
+            {"steel", ref::Pair{210e9, 0.3, 1e9, true, 0, 0, 0}, 1e-3, 7800}};
+}
+// Γ from barely adhesive to sticking (the first is the walton_braun finding's 1.5e-5 J/m²).
+const std::vector<double> energy_gammas{1.5e-5, 1e-2, 0.5, 3.0};
+
+// δ_s = (2π w/E*)^{2/3} R^{1/3}, the overlap scale of JKR (Johnson 1985, Sect. 5.5, in the units a_s³ = 2πwR²/E*).
+double jkr_scale(double E, double w, double R) { return std::cbrt(std::pow(2 * M_PI * w / E, 2) * R); }
+// The energy an elastic JKR contact dissipates between forming at δ = 0 and snapping off at δ_f,
+// W = −∫_{δ_f}^{0} F dδ = π w R δ_s (3/5 + (2/5) 4^{−4/3}): written here from the parametric form,
+// ∫F dδ = π w R δ_s ∫((8/3)t⁶ − 4t³)(4t³ − 1) dt from t = 4^{−1/3} to 1.
+double jkr_formation_energy(double E, double w, double R) {
+    return M_PI * w * R * jkr_scale(E, w, R) * (0.6 + 0.4 * std::pow(4.0, -4.0 / 3.0));
+}
+
+// A load to dmax, then an unload and pull-off until the contact has separated, with the adhesive law and the bare
+// law on the same overlaps: the work done on each contact (trapezoid rule). The step keeps the change of the
+// adhesive part of the force (adhesive minus bare) within 1e-3 π w R* a step by its tangent (which grows without
+// bound at the snap-off), never below ds/2000 nor above dmax/20000, starts at 1e-9 ds at the first touch and after
+// the turn, and grows by at most 2 % a step.
+struct CycleWork {
+    double adhesive = 0, bare = 0;
+    bool separated = false;
+};
+CycleWork cycle_work(const epc_law* sticky, const epc_law* bare, double R, double dmax, double ds, double w) {
+    auto a = ref::make_contact(sticky, R), b = ref::make_contact(bare, R);
+    CycleWork out;
+    double d = -1e-6 * ds, fa = 0, fb = 0, ka = 0, kb = 0, h = 1e-9 * ds;
+    auto at = [&](double overlap, double& f, double& k, epc_contact* c) {
+        EXPECT_EQ(epc_contact_update(c, overlap, &f, &k, nullptr), EPC_OK) << epc_last_error();
+    };
+    at(d, fa, ka, a.get());
+    at(d, fb, kb, b.get());
+    const double coarse = dmax / 20000, fine = ds / 2000, change = 1e-3 * M_PI * w * R;
+    auto advance = [&](double next) {
+        double ga, gb;
+        at(next, ga, ka, a.get());
+        at(next, gb, kb, b.get());
+        out.adhesive += 0.5 * (fa + ga) * (next - d);
+        out.bare += 0.5 * (fb + gb) * (next - d);
+        d = next, fa = ga, fb = gb;
+        const double rate = std::fabs(ka - kb);
+        const double wanted = rate > 0 ? change / rate : coarse;
+        h = std::fmin(1.02 * h, std::fmin(std::fmax(wanted, fine), std::fmax(fine, coarse)));
+    };
+    while (d < dmax) advance(std::fmin(dmax, d + h));
+    h = 1e-9 * ds;
+    for (int k = 0; k < 10000000 && d > -R; ++k) {
+        advance(d - h);
+        int32_t branch = -1;
+        EXPECT_EQ(epc_contact_branch(a.get(), &branch), EPC_OK);
+        if (branch == EPC_BRANCH_SEPARATED && fa == 0.0 && fb == 0.0) {
+            out.separated = true;
+            break;
+        }
+    }
+    return out;
+}
+
+// Energy, every law: on a closed load–unload–pull-off cycle the adhesion adds exactly the JKR formation energy to
+// the law's own dissipation for every law that first loads elastically (Hertz below yield), and nothing for the
+// linear laws (walton_braun, luding: their curve at first touch has a vanishing radius, R_p = R* F_Hertz/F_law → 0),
+// for soft to stiff materials and Γ from barely adhesive to sticking (quadrature to 1 % of the formation energy). The cycle loads to 30 max(δ_y, δ_s) (at most R*/20).
+TEST(Adhesion, ClosedCycleAddsTheJkrFormationEnergyToTheLawsDissipationForEveryLaw) {
+    int checked = 0;
+    for (const EnergyCase& m : energy_cases())
+        for (double gamma : energy_gammas) {
+            const double E = m.pair.effective_modulus(), w = 2 * gamma, R = m.radius;
+            const double ds = jkr_scale(E, w, R);
+            if (ds > 1e-3 * R) continue; // a contact as wide as the sphere: beyond what JKR describes
+            const double formation = jkr_formation_energy(E, w, R);
+            for (int32_t id = 1; id <= 9; ++id) {
+                auto sticky = adhesive_law(id, m.pair, gamma);
+                auto bare = ref::make_law(id, m.pair);
+                epc_law_scales s{};
+                s.struct_size = sizeof s;
+                ASSERT_EQ(epc_law_scales_get(sticky.get(), R, &s), EPC_OK);
+                const double dmax = std::fmin(30 * std::fmax(s.yield_overlap, ds), 0.05 * R);
+                const CycleWork c = cycle_work(sticky.get(), bare.get(), R, dmax, ds, w);
+                const std::string where = std::string(m.name) + ", gamma " + std::to_string(gamma) + ", law " +
+                                          std::to_string(id);
+                ASSERT_TRUE(c.separated) << where;
+                const double added = c.adhesive - c.bare;
+                const bool linear = id == EPC_LAW_WALTON_BRAUN || id == EPC_LAW_LUDING;
+                EXPECT_NEAR(added, linear ? 0.0 : formation, 1e-2 * formation + 1e-9 * std::fabs(c.bare)) << where;
+                EXPECT_GE(c.adhesive, 0.0) << where;
+                ++checked;
+            }
+        }
+    EXPECT_EQ(checked, 9 * 10); // 16 pairs, 6 with δ_s > 1e-3 R* left out
+}
+
+// Energy in impacts, every law: e ≤ 1 (to the 1e-3 of the velocity Verlet integration at its automatic step) for
+// soft to stiff materials, Γ from barely adhesive to sticking and impacts to about 3 and 30 max(δ_y, δ_s); the
+// linear laws rebound at their bare restitution without adhesion at any speed (Walton & Braun 1986; Luding 2008),
+// and adhesion only takes energy: e ≤ e_bare (+1e-3).
+TEST(Adhesion, ImpactsNeverGainEnergyForEveryLaw) {
+    int checked = 0;
+    for (const EnergyCase& m : energy_cases())
+        for (double gamma : energy_gammas) {
+            const double E = m.pair.effective_modulus(), w = 2 * gamma, R = m.radius;
+            const double ds = jkr_scale(E, w, R);
+            if (ds > 1e-3 * R) continue;
+            const double mass = m.density * 4.0 / 3.0 * M_PI * R * R * R;
+            for (int32_t id = 1; id <= 9; ++id) {
+                auto sticky = adhesive_law(id, m.pair, gamma);
+                auto bare = ref::make_law(id, m.pair);
+                epc_law_scales s{};
+                s.struct_size = sizeof s;
+                ASSERT_EQ(epc_law_scales_get(sticky.get(), R, &s), EPC_OK);
+                for (double depth : {3.0, 30.0}) {
+                    // The speed whose Hertz energy (8/15) E* √R* δ^{5/2} reaches δ = depth max(δ_y, δ_s).
+                    const double target = std::fmin(depth * std::fmax(s.yield_overlap, ds), 0.05 * R);
+                    const double v = std::sqrt(2 * (8.0 / 15.0) * E * std::sqrt(R) * std::pow(target, 2.5) / mass);
+                    epc_impact_result r{}, r0{};
+                    r.struct_size = r0.struct_size = sizeof r;
+                    const std::string where = std::string(m.name) + ", gamma " + std::to_string(gamma) + ", law " +
+                                              std::to_string(id) + ", v " + std::to_string(v);
+                    ASSERT_EQ(epc_normal_impact(sticky.get(), R, mass, v, 0.0, &r), EPC_OK) << where << epc_last_error();
+                    ASSERT_EQ(epc_normal_impact(bare.get(), R, mass, v, 0.0, &r0), EPC_OK) << where << epc_last_error();
+                    EXPECT_GE(r.restitution, 0.0) << where;
+                    EXPECT_LE(r.restitution, 1.0 + 1e-3) << where;
+                    if (id == EPC_LAW_WALTON_BRAUN || id == EPC_LAW_LUDING)
+                        EXPECT_LE(r.restitution, r0.restitution + 1e-3) << where;
+                    ++checked;
+                }
+            }
+        }
+    EXPECT_EQ(checked, 9 * 10 * 2);
+}
+
+// The finding itself: walton_braun on the very soft sphere (E = 1e5 Pa, σ_y = 143 Pa, R* = 1 mm, m* = 1 g,
+// Γ = 1.5e-5 J/m², 1 mm/s) rebounded with e = 1.56; its bare restitution is the law's e = √(2/3) at any speed.
+TEST(Adhesion, WaltonBraunOnAVerySoftSphereReboundsBelowItsBareRestitution) {
+    const ref::Pair pair{1e5, 0.3, 143, true, 0, 0, 0};
+    auto law = adhesive_law(EPC_LAW_WALTON_BRAUN, pair, 1.5e-5);
+    epc_impact_result r{};
+    r.struct_size = sizeof r;
+    ASSERT_EQ(epc_normal_impact(law.get(), 1e-3, 1e-3, 1e-3, 0.0, &r), EPC_OK) << epc_last_error();
+    EXPECT_GT(r.restitution, 0.5); // it rebounds: the adhesive work is a small part of the impact energy
+    EXPECT_LE(r.restitution, std::sqrt(2.0 / 3.0) + 1e-3);
+}
+
+// The elastic limit is JKR for every law that has one: loaded below yield (0.3 δ_y), every law's contact pulls at
+// most −(3/2) π w R* = −3πΓR* at JKR's a³ = 9π w R*²/(8E*) (JKR 1971), and ends at δ_f with −(5/6) π w R*.
+TEST(Adhesion, BelowYieldEveryLawIsJkr) {
+    const ref::Pair pair = ref::steel_on_flat();  // δ_y ≫ δ_s: the JKR curve lies below yield
+    const double R = 1e-3, E = pair.effective_modulus();
+    for (double gamma : {1e-3, 0.05}) {
+        const double w = 2 * gamma;
+        const Jkr jkr{E, w, R};
+        const double a_c = std::cbrt(9 * M_PI * w * R * R / (8 * E));
+        const double d_f = -0.75 * std::cbrt(M_PI * M_PI * w * w * R / (E * E));
+        for (int32_t id : {EPC_LAW_HERTZ, EPC_LAW_THORNTON, EPC_LAW_RATHBONE, EPC_LAW_JACKSON_GREEN, EPC_LAW_BRAKE,
+                           EPC_LAW_KOGUT_ETSION, EPC_LAW_FEM_TABLE}) {
+            auto law = adhesive_law(id, pair, gamma);
+            epc_law_scales s{};
+            s.struct_size = sizeof s;
+            ASSERT_EQ(epc_law_scales_get(law.get(), R, &s), EPC_OK);
+            const double dy = id == EPC_LAW_HERTZ ? 1e3 * jkr_scale(E, w, R) : s.yield_overlap; // hertz: no yield
+            ASSERT_GT(dy, 10 * jkr_scale(E, w, R)) << id; // the JKR curve lies below yield
+            auto contact = ref::make_contact(law.get(), R);
+            for (double d = 0; d <= 0.3 * dy; d += 0.01 * dy)
+                EXPECT_NEAR(update_force(contact.get(), d), jkr.force_at(d), 1e-9 * jkr.pull_off() + 1e-9 * std::fabs(jkr.force_at(d)))
+                    << "law " << id << ", d = " << d;
+            EXPECT_NEAR(update_force(contact.get(), jkr.overlap(a_c)), -1.5 * M_PI * w * R, 1e-9 * M_PI * w * R)
+                << "law " << id;
+            EXPECT_NEAR(update_force(contact.get(), d_f * (1 - 1e-9)), -5.0 / 6.0 * M_PI * w * R, 1e-4 * M_PI * w * R)
+                << "law " << id;
+            EXPECT_EQ(update_force(contact.get(), d_f * (1 + 1e-6)), 0.0) << "law " << id;
+        }
     }
 }
 

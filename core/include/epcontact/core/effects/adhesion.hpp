@@ -15,15 +15,24 @@
 // the largest pull, −(3/2) π w R, at t³ = 3/4; under overlap control the contact ends where dδ/da = 0, at
 // t³ = 1/4, y_f = −3/4^{4/3} (δ_f = −(3/4)(π² w² R/E*²)^{1/3}), with F = −(5/6) π w R.
 //
-// Elastic–plastic contacts (ours, docs/physics.md): the contact's elastic curve is the Hertz curve through the normal
-// law's latest maximum (δ_m, F_m, a_m), on the curvature radius R_p = 4E* a_m³/(3F_m) (Thornton 1997's unloading
-// radius, which Thornton & Ning 1998 use for the adhesive unloading) from the origin δ_p = δ_m − a_m²/R_p.
-// The adhesive force is the normal law's force plus the JKR correction of that curve,
-//   F = F_law(δ) + F_JKR(R_p, δ − δ_p) − F_Hertz(R_p, max(δ − δ_p, 0)),
+// Verified physics: JKR itself (above; the elastic contact, every law below yield) and, for laws whose unloading is
+// Hertzian, Thornton & Ning's (1998, Powder Technol. 99:154) unloading along JKR on the flattened curvature radius.
+//
+// Elastic–plastic contacts (our rule, docs/physics.md): the contact's elastic curve is the Hertz curve through the
+// normal law's latest maximum (δ_m, F_m, a_m), on the curvature radius R_p = 4E* a_m³/(3F_m) (Thornton 1997's
+// unloading radius, which Thornton & Ning 1998 use for the adhesive unloading) from the origin δ_p = δ_m − a_m²/R_p.
+// Below the maximum (a fixed state) the adhesive force is the normal law's force plus the JKR correction of that
+// curve, a function of the overlap only,
+//   F = F_law(δ) + F_JKR(R_p, u) − F_Hertz(R_p, max(u, 0)),   u = δ − δ_p,
 // which is JKR itself for an elastic contact (R_p = R*, δ_p = 0), JKR on R_p for `thornton` and every law whose
 // unloading is Hertzian (the correction cancels the law's force exactly), and the law's own curve plus JKR's pull for
-// the others; with w → 0 it returns the bare law. A contact persists at δ < δ_p until δ_f of its curve (attached
-// flag), and forms again only once δ ≥ δ_p (no attraction at a distance: JKR's jump into contact).
+// the others; with w → 0 it returns the bare law. On virgin loading beyond yield, where (R_p, δ_p) move with the
+// maximum, the adhesive force is the derivative along the law's loading curve of the correction's energy
+// Φ(u_m; R_p) (jkr_correction_energy, u_m = a_m²/R_p), so the work adhesion does on the way in up to any maximum is
+// exactly the energy the pull-off along that maximum's curve takes back: a closed load–unload–pull-off path
+// dissipates the law's own hysteresis plus the JKR hysteresis of the contact's formation, never less, on every law.
+// A contact persists at δ < δ_p until δ_f of its curve (attached flag), and forms again only once δ ≥ δ_p (no
+// attraction at a distance: JKR's jump into contact).
 // State: attached (0/1), R_p (0 = never yielded: R*), δ_p — all scalars, unchanged when the bodies swap.
 #pragma once
 
@@ -41,6 +50,7 @@ namespace epcontact {
 // One JKR contact of curvature radius R at overlap δ (measured from where its elastic curve starts).
 struct JkrPoint {
     bool in_contact = false;
+    double root = 0.0; // t = √(a/a_s)
     double force = 0.0;
     double stiffness = 0.0; // dF/dδ along the curve (negative beyond the largest pull)
     double contact_radius = 0.0;
@@ -77,12 +87,49 @@ inline JkrPoint jkr_point(double effective_modulus, double work_of_adhesion, dou
     const double t3 = t * t * t, x = t * t;
     const double pwr = M_PI * work_of_adhesion * radius;
     p.in_contact = true;
+    p.root = t;
     p.contact_radius = x * std::sqrt(scale * radius); // a = x a_s, a_s = √(δ_s R)
     p.force = pwr * ((8.0 / 3.0) * t3 * t3 - 4.0 * t3);
     // dF/dδ = (dF/dt)/(dδ/dt) = π w R (16 t⁵ − 12 t²)/(δ_s (4t³ − 1)); it tends to −∞ where the curve ends
     // (4t³ = 1), so the denominator is kept ≥ 1e-9 there: the stiffness stays finite, the force is unaffected.
     p.stiffness = pwr * (16.0 * t3 * x - 12.0 * x) / (scale * std::fmax(4.0 * t3 - 1.0, 1e-9));
     return p;
+}
+
+// Φ(u): the energy of the JKR correction F_JKR − F_Hertz on curvature R at overlap u, measured from the end of the
+// curve (Φ(δ_f) = 0; dΦ/du = F_JKR − F_Hertz), for the JKR point p at u. In the units of jkr_point (derived from the
+// parametric form: ∫F dδ = π w R δ_s ∫((8/3)t⁶ − 4t³)(4t³ − 1) dt, Hertz's (8/15)E*√R u^{5/2} = (16/15)π w R δ_s y^{5/2}):
+//   Φ/(π w R δ_s) = G(t) − G(t_f) − (16/15) max(y, 0)^{5/2},   G(t) = (16/15)t¹⁰ − (8/3)t⁷ + t⁴,   G(t_f) = t_f/10,
+// and for y ≥ 0, with ε = t^{−3} (y = t⁴(1 − ε)), the cancelling terms are taken together:
+//   G(t) − (16/15)y^{5/2} = (16/15) t⁴ q(ε)/ε² + t⁴,   q(ε) = 1 − (1 − ε)^{5/2} − (5/2)ε,
+// q/ε² by its binomial series below ε = 1/4. Large overlaps: Φ → −π w R (u + ...): the correction tends to −π w R.
+inline double jkr_correction_energy(double effective_modulus, double work_of_adhesion, double radius,
+                                    const JkrPoint& p) {
+    const double t = p.root, t4 = t * t * t * t;
+    const double end = 0.1 * std::cbrt(0.25); // G(t_f), t_f³ = 1/4
+    double g;
+    if (t < 1.0) {
+        g = t4 * ((16.0 / 15.0) * t4 * t * t - (8.0 / 3.0) * t * t * t + 1.0);
+    } else {
+        const double eps = 1.0 / (t * t * t);
+        double q_over_eps2;
+        if (eps < 0.25) {
+            // q/ε² = −Σ_{k≥2} C(5/2, k) (−ε)^{k−2}
+            double term = 1.875, sum = 0.0, power = 1.0; // C(5/2, 2) = 15/8
+            for (int k = 2; k < 40; ++k) {
+                sum -= term * power;
+                term *= (2.5 - k) / (k + 1.0);
+                power *= -eps;
+            }
+            q_over_eps2 = sum;
+        } else {
+            const double q = eps >= 1.0 ? -1.5 : -std::expm1(2.5 * std::log1p(-eps)) - 2.5 * eps;
+            q_over_eps2 = q / (eps * eps);
+        }
+        g = t4 * ((16.0 / 15.0) * q_over_eps2 + 1.0);
+    }
+    return M_PI * work_of_adhesion * radius * jkr_overlap_scale(effective_modulus, work_of_adhesion, radius) *
+           (g - end);
 }
 
 struct Adhesion {
@@ -116,23 +163,35 @@ struct Adhesion {
                format_value(effective_radius) + " m";
     }
 
-    // `bare` is the normal law's response at in.overlap, after its own update.
-    template <class State>
+    // The elastic curve (R_p, δ_p) through a point of the normal law's loading curve; R_p = 0 stands for R*.
+    struct Curve {
+        double radius = 0.0, origin = 0.0;
+    };
+    static Curve curve_through(double effective_modulus, const NormalResponse& r, double overlap,
+                               double effective_radius) {
+        Curve c;
+        if (r.branch == Branch::plastic && r.force > 0.0 && r.contact_radius > 0.0) {
+            const double a = r.contact_radius;
+            c.radius = std::fmax(std::fmin((4.0 / 3.0) * effective_modulus * a * (a / r.force) * a,
+                                           max_radius_ratio * effective_radius),
+                                 min_radius_ratio * effective_radius);
+            c.origin = std::fmax(-effective_radius, overlap - a * (a / c.radius));
+        }
+        return c;
+    }
+
+    // `bare` is the normal law's response at in.overlap, after its own update; `virgin(δ)` is the law's response
+    // at δ from a fresh state (its loading curve), read on the loading branch only.
+    template <class State, class Virgin>
     static NormalResponse update(const EffectParameters& e, double effective_modulus, const NormalResponse& bare,
-                                 const ContactInput& in, State& s, int offset) {
+                                 const ContactInput& in, State& s, int offset, Virgin&& virgin) {
         const double w = e.work_of_adhesion;
         // A new maximum of a yielded contact moves the elastic curve; an elastic contact's curve is Hertz on R*.
-        if (bare.branch == Branch::elastic) {
-            s[offset + unloading_radius] = 0.0;
-            s[offset + unloading_origin] = 0.0;
-        } else if (bare.branch == Branch::plastic && bare.force > 0.0 && bare.contact_radius > 0.0) {
-            const double a = bare.contact_radius;
-            const double radius = std::fmax(std::fmin((4.0 / 3.0) * effective_modulus * a * (a / bare.force) * a,
-                                                      max_radius_ratio * in.effective_radius),
-                                            min_radius_ratio * in.effective_radius);
-            s[offset + unloading_radius] = radius;
-            s[offset + unloading_origin] =
-                std::fmax(-in.effective_radius, in.overlap - a * (a / radius));
+        const bool moving = bare.branch == Branch::plastic && bare.force > 0.0 && bare.contact_radius > 0.0;
+        if (bare.branch == Branch::elastic || moving) {
+            const Curve c = curve_through(effective_modulus, bare, in.overlap, in.effective_radius);
+            s[offset + unloading_radius] = c.radius;
+            s[offset + unloading_origin] = c.origin;
         }
         const double stored = s[offset + unloading_radius];
         const double radius = stored > 0.0 ? stored : in.effective_radius;
@@ -143,8 +202,28 @@ struct Adhesion {
         NormalResponse out = bare;
         const NormalResponse hertz = local > 0.0 ? hertz_response(effective_modulus, radius, local, Branch::elastic)
                                                  : NormalResponse{};
-        out.force = bare.force + (jkr.force - hertz.force);
-        out.stiffness = bare.stiffness + (jkr.stiffness - hertz.stiffness);
+        double correction = jkr.force - hertz.force, correction_stiffness = jkr.stiffness - hertz.stiffness;
+        if (moving) {
+            // Loading: the force is the derivative of the adhesive energy Φ(u_m(δ); R_p(δ)) of the curve through the
+            // current maximum, dΦ/dδ = (F_JKR − F_Hertz) du_m/dδ + ∂Φ/∂R dR_p/dδ with ∂Φ/∂R = (4Φ − u F)/(3R)
+            // (Φ = π w R δ_s φ(u/δ_s), δ_s ∝ R^{1/3}), the rates by central differences along the law's own
+            // loading curve. So the work adhesion does on approach is exactly the energy of the curve the contact
+            // unloads along: no closed cycle gains energy.
+            const double h = 1e-6 * in.overlap;
+            const Curve below = curve_through(effective_modulus, virgin(in.overlap - h), in.overlap - h,
+                                              in.effective_radius);
+            const Curve above = curve_through(effective_modulus, virgin(in.overlap + h), in.overlap + h,
+                                              in.effective_radius);
+            const double radius_below = below.radius > 0.0 ? below.radius : in.effective_radius;
+            const double radius_above = above.radius > 0.0 ? above.radius : in.effective_radius;
+            const double radius_rate = (radius_above - radius_below) / (2.0 * h);
+            const double local_rate = 1.0 - (above.origin - below.origin) / (2.0 * h);
+            const double energy = jkr_correction_energy(effective_modulus, w, radius, jkr);
+            correction = correction * local_rate + (4.0 * energy - local * correction) / (3.0 * radius) * radius_rate;
+            correction_stiffness *= local_rate;
+        }
+        out.force = bare.force + correction;
+        out.stiffness = bare.stiffness + correction_stiffness;
         out.contact_radius = jkr.contact_radius;
         if (out.branch == Branch::separated) out.branch = stored > 0.0 ? Branch::unloading : Branch::elastic;
         return out;

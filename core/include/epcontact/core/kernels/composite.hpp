@@ -108,7 +108,11 @@ struct Composite {
             for (int k = 0; k < Law::state_size; ++k) s[k] = normal[k];
         }
         if constexpr (has_adhesion)
-            out.normal = Adhesion::update(e, p.pair.effective_modulus, out.normal, in, s, adhesion_offset);
+            out.normal = Adhesion::update(e, p.pair.effective_modulus, out.normal, in, s, adhesion_offset,
+                                          [&](double overlap) {
+                                              NormalState fresh{};
+                                              return Law::update(p, in.effective_radius, overlap, fresh);
+                                          });
         const NormalResponse elastic_plastic = out.normal;
         if constexpr (has_damping)
             out.normal.force = has_adhesion ? damped_adhesive_force(e, elastic_plastic, in)
