@@ -453,7 +453,7 @@ void run(fuzz::Input& in) {
             // be beyond the stability limit of a stiffer law (a linear spring on R* = 1e30 m), and Verlet then
             // gains energy honestly.
             FUZZ_CHECK(std::isfinite(r.restitution) && r.restitution >= 0, "impact restitution not finite >= 0");
-            if (dt == 0.0 && !fuzz::adhesion_energy_unchecked(law))  // A2
+            if (dt == 0.0)
                 FUZZ_CHECK(r.restitution <= 1.01, "impact restitution > 1 with the automatic time step");
             FUZZ_CHECK(std::isfinite(r.max_force) && std::isfinite(r.max_overlap) && r.steps > 0, "impact result");
         } else if (s != EPC_OK) {

@@ -59,6 +59,7 @@ void soa_batch(epc_batch* b, const std::vector<Step>& s, int64_t begin, int64_t 
 void run(FuzzedDataProvider& p) {
     epc_law_config config = normal_config(p);
     config.effects = p.ConsumeIntegralInRange<int32_t>(0, 15);
+    if (!(config.effects & EPC_EFFECT_ADHESION)) config.surface_energy = 0.0; // else an error: adhesion not chosen
     epc_law* law = nullptr;
     const int32_t created = CALL(epc_law_create)(&config, &law);
     if (created != EPC_OK) {

@@ -111,6 +111,7 @@ void run(FuzzedDataProvider& p) {
     const epc_law_config base = normal_config(p);
     epc_law_config bare = base;
     bare.effects = 0;
+    bare.surface_energy = 0.0; // a surface energy without adhesion is an error
     if (CALL(epc_law_create)(&bare, &f.bare) != EPC_OK) {
         fuzz::require_clear_failure(CALL(epc_law_create)(&bare, &f.bare));
         FUZZ_REQUIRE(f.bare == nullptr, "a failed create left *law set");
@@ -121,6 +122,7 @@ void run(FuzzedDataProvider& p) {
     for (int k = 0; k < wanted; ++k) {
         epc_law_config c = base;
         c.effects = p.ConsumeIntegralInRange<int32_t>(0, 15);
+        if (!(c.effects & EPC_EFFECT_ADHESION)) c.surface_energy = 0.0;
         epc_law* law = nullptr;
         const int32_t s = CALL(epc_law_create)(&c, &law);
         if (s != EPC_OK) { // an effect parameter out of range: a clear error, and the family goes on without it
@@ -286,8 +288,7 @@ void run(FuzzedDataProvider& p) {
             r.struct_size = sizeof r;
             const int32_t s = CALL(epc_normal_impact)(f.law[c.law], c.radius, c.mass, log_uniform(p, 1e-3, 10), 0.0, &r);
             if (s != EPC_OK) fuzz::require_clear_failure(s);
-            else FUZZ_REQUIRE(std::isfinite(r.restitution) && r.restitution >= 0 &&
-                                  (r.restitution <= 1 + 1e-6 || fuzz::adhesion_energy_unchecked(f.law[c.law])),  // A2
+            else FUZZ_REQUIRE(std::isfinite(r.restitution) && r.restitution >= 0 && r.restitution <= 1 + 1e-6,
                               "impact restitution outside [0, 1]");
         }
     }

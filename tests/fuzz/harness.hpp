@@ -45,15 +45,6 @@ inline bool strict() {
     return s;
 }
 
-// A2 (regressions/README.md, open): adhesion on a law whose unloading is not the Hertz curve of its flattened
-// radius (every law but hertz and thornton) can return more energy than it took when the adhesion is strong against
-// the law's own dissipation (an impact with e > 1). Outside strict mode the harnesses skip the e <= 1 check there.
-inline bool adhesion_energy_unchecked(const epc_law* law) {
-    int32_t id = 0, effects = 0;
-    if (strict() || epc_law_id(law, &id) != EPC_OK || epc_law_effects(law, &effects) != EPC_OK) return false;
-    return (effects & EPC_EFFECT_ADHESION) && id != EPC_LAW_HERTZ && id != EPC_LAW_THORNTON;
-}
-
 // A harness may print what it was doing when an invariant breaks (its config, step, inputs).
 inline void (*&context_printer())() {
     static void (*print)() = nullptr;

@@ -50,7 +50,7 @@ inline epc_law_config normal_config(FuzzedDataProvider& p) {
     c.rolling_friction = value(p, 1e-4, 0.5);
     c.rolling_model = p.ConsumeBool() ? EPC_ROLLING_EPSD : EPC_ROLLING_CONSTANT_TORQUE;
     c.limit_damping = p.ConsumeBool();
-    c.surface_energy = value(p, 1e-3, 2);
+    c.surface_energy = value(p, 1e-3, 2); // read only by the members with adhesion (fuzz_sequence.cpp run)
     return c;
 }
 
