@@ -68,6 +68,11 @@ void validate_setup(const LawSetup& setup, bool yields) {
             fail(Status::invalid_argument, "rolling_model = " + std::to_string(e.rolling_model) +
                                                ": must be EPC_ROLLING_CONSTANT_TORQUE (1) or EPC_ROLLING_EPSD (2)");
     }
+    // A surface energy without the adhesion effect would be silently ignored: an error, on every interface.
+    if (!(e.effects & adhesion) && e.surface_energy != 0.0)
+        fail(Status::invalid_argument, "surface_energy = " + format_value(e.surface_energy) +
+                                           ": given without the adhesion effect (EPC_EFFECT_ADHESION, Python/Fortran "
+                                           "effects \"adhesion\"); choose the effect or leave surface_energy 0");
     if ((e.effects & adhesion) &&
         !(std::isfinite(e.surface_energy) && e.surface_energy >= min_surface_energy && e.surface_energy <= max_surface_energy))
         fail(Status::invalid_argument, "surface_energy = " + format_value(e.surface_energy) + ": must be in [" +

@@ -208,6 +208,11 @@ program test_friendly
                            errmsg=message)
         call check_equal(stat, int(EPC_ERR_INVALID_ARGUMENT), "negative surface energy")
         call check_contains(message, "surface_energy = -1", "surface energy message")
+        ! a surface energy without the adhesion effect is refused, not ignored
+        call sticky%create("hertz", steel, surface_energy=0.5_dp, stat=stat, errmsg=message)
+        call check_equal(stat, int(EPC_ERR_INVALID_ARGUMENT), "surface energy without adhesion")
+        call check_contains(message, "surface_energy = 0.5: given without the adhesion effect", &
+                            "surface energy without adhesion message")
     end block
     call contact%set_state([-1.0_dp, 2.0_dp], 2, stat=stat, errmsg=message)
     call check_equal(stat, int(EPC_ERR_INVALID_STATE), "impossible state")

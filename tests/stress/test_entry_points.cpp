@@ -146,6 +146,7 @@ TEST_P(EntryPoints, LawCreateRejectsBadConfigFields) {
         {[](epc_law_config& c) { c.effects = EPC_EFFECT_ADHESION; c.surface_energy = nan_; }, EPC_ERR_INVALID_ARGUMENT, {"surface_energy = nan"}, "Gamma NaN"},
         {[](epc_law_config& c) { c.effects = EPC_EFFECT_ADHESION; c.surface_energy = inf_; }, EPC_ERR_INVALID_ARGUMENT, {"surface_energy = inf"}, "Gamma Inf"},
         {[](epc_law_config& c) { c.effects = EPC_EFFECT_ADHESION; c.surface_energy = 0; }, EPC_ERR_INVALID_ARGUMENT, {"surface_energy = 0"}, "Gamma 0 with the effect"},
+        {[](epc_law_config& c) { c.effects = EPC_EFFECT_DAMPING; c.surface_energy = 0.1; }, EPC_ERR_INVALID_ARGUMENT, {"surface_energy = 0.1", "without the adhesion effect"}, "Gamma without the effect"},
     };
     if (n > 0) {
         const char* name = nullptr;

@@ -157,7 +157,8 @@ typedef struct epc_law_config {
     double surface_energy;        /* EPC_EFFECT_ADHESION: Γ, the surface energy of EACH of the two surfaces, J/m², in
                                      [1e-9, 1e3]; the work of adhesion is w = 2Γ and the JKR pull-off force
                                      (3/2) π w R* = 3 π Γ R* (Thornton & Ning 1998). Dissimilar surfaces: give the
-                                     pair's Γ = w/2, e.g. √(Γ1 Γ2). */
+                                     pair's Γ = w/2, e.g. √(Γ1 Γ2). Without EPC_EFFECT_ADHESION it must be
+                                     0: any other value is refused (EPC_ERR_INVALID_ARGUMENT), not ignored. */
 } epc_law_config;
 
 /* Fills *config with defaults: struct_size set, law Hertz, rigid flat, both materials zero (must be set),
