@@ -54,10 +54,10 @@ def test_bad_surface_energy_is_the_library_s_error(clib, bad):
 
 def test_surface_energy_without_the_adhesion_effect_is_an_error(clib):
     # Not silently ignored: the library refuses it, naming the parameter and its value, on every path.
-    with pytest.raises(ec.InvalidArgument, match=r"surface_energy = 0\.2: given without the adhesion effect"):
-        ec.Law("thornton", SOFT, surface_energy=GAMMA)
-    with pytest.raises(ec.InvalidArgument, match=r"surface_energy = 0\.2"):
-        ec.Law("hertz", SOFT, effects=("damping",), restitution=0.5, surface_energy=GAMMA)
+    with pytest.raises(ec.InvalidArgument, match=r"surface_energy = 0\.5: given without the adhesion effect"):
+        ec.Law("thornton", SOFT, surface_energy=0.5)
+    with pytest.raises(ec.InvalidArgument, match=r"surface_energy = 0\.5: given without"):
+        ec.Law("hertz", SOFT, effects=("damping",), restitution=0.5, surface_energy=0.5)
     same_error(lambda: ec.Law("hertz", SOFT, surface_energy=GAMMA),
                lambda: clib.law(1, SOFT.as_tuple(), effects=0, surface_energy=GAMMA))
     assert ec.Law("hertz", SOFT, surface_energy=0.0).effects == 0  # 0 = none, as the C default
