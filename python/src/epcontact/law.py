@@ -184,7 +184,8 @@ class Law:
 
     Effects (``effects=("damping", "tangential", "rolling", "adhesion")`` or Effect flags) take their parameters
     from ``restitution``, ``friction_coefficient``, ``rolling_friction``, ``rolling_model``, ``limit_damping`` and
-    ``surface_energy`` (Γ of each surface, J/m²: work of adhesion 2Γ, pull-off force 3πΓR*);
+    ``surface_energy`` (Γ of each surface, J/m²: work of adhesion 2Γ, pull-off force 3πΓR*; a non-zero value
+    without the ``"adhesion"`` effect raises InvalidArgument);
     a parameter left as None keeps the C library's default (epc_law_config_init_v2). See epcontact.h.
     """
 
