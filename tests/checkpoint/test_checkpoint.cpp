@@ -23,6 +23,14 @@ const File& file() {
     static const File f = [] {
         File x;
         x.ok = checkpoint::read(EPC_CHECKPOINT_FILE, &x.written_by, &x.records, &x.error);
+        // The fem_table of 0.1.0 is its calibration 1 (table 1): a record written then, with no parameters, is
+        // continued with calibration 1 (the default, 0, has since become table 2).
+        if (x.written_by == "0.1.0")
+            for (checkpoint::Record& r : x.records)
+                if (r.law_name == "fem_table" && r.config.parameter_count == 0) {
+                    r.config.parameter_count = 1;
+                    r.config.parameters[0] = 1.0;
+                }
         return x;
     }();
     return f;

@@ -1,6 +1,9 @@
 // fem_table (law id 9) against the FEM it interpolates and against FEM it has never seen, through the public C
 // header only. References are independent of the law's code: the raw CalculiX CSVs of core/calibration/fem_data
-// (read here), Hertz's closed form, and the invariants (continuity, monotone loading, energy).
+// and core/calibration/fem_hemisphere (read here), Hertz's closed form, and the invariants (continuity, monotone
+// loading, energy). Parts (1)–(2) are table 1 (calibration 1, the 0.1.0 table, from fem_data); table 2 (calibration
+// 2, the default, from fem_hemisphere) has its own section at the end: every grid case and every held-out case of
+// that folder, with the limits measured there.
 //
 //  (1) FIT cases (in the table): the law reproduces its own data up to the table's smoothing and interpolation.
 //      The table holds the sawtooth-free FEM trend (the raw force carries an element-crossing sawtooth of rms
@@ -13,12 +16,14 @@
 //      overlap ≤ 2 % (measured 0.9 % / 0.7 %: the FEM's own resolution is 0.3–0.5 %), unloading and re-loading shape
 //      ≤ 2 % of F_max, absolute (carrying the loading error at δ_max) ≤ 3.5 % — the same bounds as rathbone's held-out
 //      test, so the two laws are held to one standard.
-//  (3) Hertz exactly below yield, C¹ at yield, continuity at δ_max, monotone loading, energy over cycles.
+//  (3) Table 1 Hertz exactly below yield; both tables C¹ at yield, continuous at δ_max, unloading never above the
+//      virgin curve, monotone loading, no energy created over cycles, also for materials outside the tables.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -76,22 +81,25 @@ double fem_residual_overlap(const std::vector<FemPoint>& unloading) {
 struct Errors {
     double loading_max = 0, loading_rms = 0, unloading = 0, unloading_shape = 0, reloading = 0, reloading_shape = 0,
            residual = 0;
+    double loading_max_beyond = 0, unloading_beyond = 0;  // table 2: virgin points beyond x_top, cycles from there
+    double elastic_max = 0;                                // |F/F_FEM − 1| for 0.2 δ_y ≤ δ < δ_y
     int residuals = 0;
 };
 
-// Drives the law along the FEM's own overlap path and compares every point.
-Errors compare(const std::string& file, const std::string& role) {
+// Drives the law (the given calibration) along the FEM's own overlap path and compares every point. Virgin points
+// beyond x_top δ_y, and the unloading and re-loading from a maximum beyond it, count in the *_beyond measures only.
+Errors compare(const std::string& file, const std::string& role, int calibration = 1, double x_top = HUGE_VAL) {
     const FemCase fem = read_case(file);
     EXPECT_EQ(fem.header.at("role"), role) << file;
     const double E = fem.number("E_Pa"), nu = fem.number("nu"), sy = fem.number("sigma_y_Pa"), R = fem.number("R_m");
     lawref::Pair flat{{E, nu, sy}, true, {0, 0, 0}};
-    auto law = lawref::make_law(EPC_LAW_FEM_TABLE, flat);
+    auto law = lawref::make_law(EPC_LAW_FEM_TABLE, flat, {static_cast<double>(calibration)});
     auto contact = lawref::make_contact(law.get(), R);
     const double dy = lawref::scales(law.get(), R).yield_overlap;
     EXPECT_NEAR(dy, fem.number("delta_y_m"), 1e-9 * dy);  // the FEM and the law agree on Eq. 2
 
     Errors e;
-    double cycle_max = 0, law_max = 0, sum2 = 0;
+    double cycle_max = 0, law_max = 0, sum2 = 0, overlap_max = 0;
     int n_loading = 0;
     std::map<int, std::vector<FemPoint>> unloading_of_cycle;
     std::map<int, double> law_residual_of_cycle;
@@ -100,15 +108,23 @@ Errors compare(const std::string& file, const std::string& role) {
         std::vector<double> state_before = lawref::get_state(law.get(), contact.get());
         double force = 0;
         EXPECT_EQ(epc_contact_update(contact.get(), p.overlap, &force, nullptr, nullptr), EPC_OK) << epc_last_error();
+        const bool beyond = overlap_max > x_top * dy * (1 + 1e-9);
         if (p.phase == "loading") {
-            if (p.overlap >= dy && p.force > 0) {
+            if (p.overlap >= dy && p.force > 0 && p.overlap > x_top * dy * (1 + 1e-9)) {
+                e.loading_max_beyond = std::max(e.loading_max_beyond, std::fabs(force / p.force - 1));
+            } else if (p.overlap >= dy && p.force > 0) {
                 const double rel = std::fabs(force / p.force - 1);
                 e.loading_max = std::max(e.loading_max, rel);
                 sum2 += rel * rel;
                 ++n_loading;
+            } else if (p.overlap >= 0.2 * dy && p.force > 0) {
+                e.elastic_max = std::max(e.elastic_max, std::fabs(force / p.force - 1));
             }
             cycle_max = std::max(cycle_max, p.force);
             law_max = std::max(law_max, force);
+            overlap_max = std::max(overlap_max, p.overlap);
+        } else if (beyond && (p.phase == "unloading" || p.phase == "reloading")) {
+            e.unloading_beyond = std::max(e.unloading_beyond, std::fabs(force - p.force) / cycle_max);
         } else if (p.phase == "unloading") {
             e.unloading = std::max(e.unloading, std::fabs(force - p.force) / cycle_max);
             e.unloading_shape = std::max(e.unloading_shape, std::fabs(force / law_max - p.force / cycle_max));
@@ -135,15 +151,22 @@ Errors compare(const std::string& file, const std::string& role) {
     for (const auto& [cycle, unloading] : unloading_of_cycle) {
         const double fem_residual = fem_residual_overlap(unloading);
         if (std::isnan(fem_residual)) continue;  // a partial unloading
+        if (unloading.front().overlap > x_top * dy) continue;  // from a maximum beyond the table: *_beyond
         EXPECT_TRUE(law_residual_of_cycle.count(cycle)) << file << " cycle " << cycle;
         if (!law_residual_of_cycle.count(cycle)) continue;
         e.residual = std::max(e.residual, std::fabs(law_residual_of_cycle[cycle] / fem_residual - 1));
         ++e.residuals;
     }
-    std::printf("fem_table vs %s (%s): loading max %.2f%% rms %.2f%%; residual overlap max %.2f%% (%d unloadings); "
-                "unloading shape %.2f%% / absolute %.2f%% of F_max; re-loading shape %.2f%% / absolute %.2f%%\n",
-                file.c_str(), role.c_str(), 100 * e.loading_max, 100 * e.loading_rms, 100 * e.residual, e.residuals,
-                100 * e.unloading_shape, 100 * e.unloading, 100 * e.reloading_shape, 100 * e.reloading);
+    std::printf("fem_table (calibration %d) vs %s (%s): loading max %.2f%% rms %.2f%%; residual overlap max %.2f%% "
+                "(%d unloadings); unloading shape %.2f%% / absolute %.2f%% of F_max; re-loading shape %.2f%% / "
+                "absolute %.2f%%; elastic (0.2-1 delta_y) %.2f%%",
+                calibration, file.c_str(), role.c_str(), 100 * e.loading_max, 100 * e.loading_rms, 100 * e.residual,
+                e.residuals, 100 * e.unloading_shape, 100 * e.unloading, 100 * e.reloading_shape, 100 * e.reloading,
+                100 * e.elastic_max);
+    if (x_top < HUGE_VAL)
+        std::printf("; beyond %g delta_y: loading %.2f%%, unloading/re-loading %.2f%% of F_max", x_top,
+                    100 * e.loading_max_beyond, 100 * e.unloading_beyond);
+    std::printf("\n");
     return e;
 }
 
@@ -161,8 +184,18 @@ TEST(FemTableCatalogue, IdNameAndState) {
     const char* slot = nullptr;
     ASSERT_EQ(epc_law_state_slot_name(law.get(), 0, &slot), EPC_OK);
     EXPECT_STREQ(slot, "max_overlap_m");
-    // No law-specific parameters; a missing yield stress is rejected by name.
-    EXPECT_EQ(lawref::create_status(EPC_LAW_FEM_TABLE, lawref::steel_on_flat(), {1.0}), EPC_ERR_INVALID_ARGUMENT);
+    // One law parameter since table 2: `calibration` 0 (the newest), 1 or 2; anything else is rejected by name.
+    for (double ok : {0.0, 1.0, 2.0})
+        EXPECT_EQ(lawref::create_status(EPC_LAW_FEM_TABLE, lawref::steel_on_flat(), {ok}), EPC_OK) << ok;
+    for (double bad : {3.0, -1.0, 1.5, double(NAN)}) {
+        EXPECT_EQ(lawref::create_status(EPC_LAW_FEM_TABLE, lawref::steel_on_flat(), {bad}), EPC_ERR_INVALID_ARGUMENT)
+            << bad;
+        EXPECT_NE(std::string(epc_last_error()).find("parameters[0]"), std::string::npos) << epc_last_error();
+        if (!std::isnan(bad))
+            EXPECT_NE(std::string(epc_last_error()).find("calibration"), std::string::npos) << epc_last_error();
+    }
+    EXPECT_EQ(lawref::create_status(EPC_LAW_FEM_TABLE, lawref::steel_on_flat(), {1.0, 1.0}), EPC_ERR_INVALID_ARGUMENT);
+    // A missing yield stress is rejected by name.
     const lawref::Pair elastic{{70e9, 0.22, 0.0}, true, {0, 0, 0}};
     EXPECT_EQ(lawref::create_status(EPC_LAW_FEM_TABLE, elastic, {}), EPC_ERR_INVALID_ARGUMENT);
     EXPECT_NE(std::string(epc_last_error()).find("material1.yield_stress"), std::string::npos) << epc_last_error();
@@ -198,9 +231,9 @@ TEST(FemTableAgainstFem, HeldOutCaseE200Nu030) { expect_held_out_case_within_lim
 
 TEST(FemTableAgainstFem, HeldOutCaseE300Nu025) { expect_held_out_case_within_limits("r300_nu25.csv"); }
 
-TEST(FemTable, IsHertzBelowYieldAndC1There) {
+TEST(FemTable, Table1IsHertzBelowYieldAndC1There) {
     for (const lawref::Pair& pair : {lawref::steel_on_flat(), lawref::identical({70e9, 0.33, 0.3e9})}) {
-        auto law = lawref::make_law(EPC_LAW_FEM_TABLE, pair);
+        auto law = lawref::make_law(EPC_LAW_FEM_TABLE, pair, {1.0});
         const double R = 5e-3, dy = lawref::scales(law.get(), R).yield_overlap;
         const double Es = lawref::effective_modulus(pair);
         EXPECT_NEAR(dy, lawref::yield_overlap(Es, lawref::yield_pressure(pair), R), 1e-12 * dy);
@@ -226,9 +259,13 @@ TEST(FemTable, IsHertzBelowYieldAndC1There) {
 
 TEST(FemTable, LoadingIsMonotoneAndSmoothFarBeyondTheTable) {
     // Through the table and its tangent extrapolation (x > 100), at materials inside and outside the FEM grid.
+    for (const double calibration : {1.0, 2.0})
     for (const lawref::Body& b : {lawref::Body{210e9, 0.3, 1e9}, lawref::Body{100e9, 0.25, 1e6},
-                                  lawref::Body{100e9, 0.45, 10e9}, lawref::Body{70e9, 0.0, 0.5e9}}) {
-        auto law = lawref::make_law(EPC_LAW_FEM_TABLE, lawref::Pair{b, true, {0, 0, 0}});
+                                  lawref::Body{100e9, 0.45, 10e9}, lawref::Body{70e9, 0.0, 0.5e9},
+                                  lawref::Body{200e9, 0.3, 200e9 / 30}, lawref::Body{200e9, 0.3, 200e9 / 3000},
+                                  lawref::Body{200e9, 0.49, 40e9}}) {
+        SCOPED_TRACE("calibration " + std::to_string(calibration) + ", E/sigma_y " + std::to_string(b.E / b.sy));
+        auto law = lawref::make_law(EPC_LAW_FEM_TABLE, lawref::Pair{b, true, {0, 0, 0}}, {calibration});
         const double R = 1e-3, dy = lawref::scales(law.get(), R).yield_overlap;
         const double top = std::min(0.9 * R, 1e4 * dy);
         double previous = 0, previous_stiffness = 0;
@@ -247,10 +284,15 @@ TEST(FemTable, LoadingIsMonotoneAndSmoothFarBeyondTheTable) {
 }
 
 TEST(FemTable, UnloadingStartsAtTheMaximumEndsAtTheResidualAndReloadingRejoins) {
-    auto law = lawref::make_law(EPC_LAW_FEM_TABLE, lawref::steel_on_flat());
+  for (const lawref::Pair& pair : {lawref::steel_on_flat(), lawref::Pair{{200e9, 0.3, 200e9 / 30}, true, {0, 0, 0}},
+                                   lawref::identical({70e9, 0.33, 0.3e9})})
+  for (const double calibration : {1.0, 2.0}) {
+    SCOPED_TRACE("calibration " + std::to_string(calibration));
+    auto law = lawref::make_law(EPC_LAW_FEM_TABLE, pair, {calibration});
     const double R = 5e-3, dy = lawref::scales(law.get(), R).yield_overlap;
     for (double xm : {1.0001, 1.5, 5.0, 20.0, 73.0, 100.0, 150.0, 2000.0}) {
         const double dm = xm * dy;
+        if (dm > 0.5 * R) continue;  // a soft material: the overlap stays below R*
         auto c = lawref::make_contact(law.get(), R);
         const double fm = lawref::force_at(c.get(), dm);
         // Continuity at δ_max, in both directions.
@@ -270,11 +312,22 @@ TEST(FemTable, UnloadingStartsAtTheMaximumEndsAtTheResidualAndReloadingRejoins) 
         EXPECT_LE(lawref::relative_jump(just_below, at.force), 1e-9) << xm;
         const lawref::Sample beyond = lawref::update(c.get(), 1.1 * dm);
         EXPECT_EQ(beyond.force, lawref::virgin(law.get(), R, 1.1 * dm).force) << xm;
+        // Below δ_max the branch never rises above the virgin curve (re-loading rejoins it from below).
+        auto d = lawref::make_contact(law.get(), R);
+        lawref::force_at(d.get(), dm);
+        for (int i = 1; i < 200; ++i) {
+            const double delta = dm * i / 200.0;
+            const double f = lawref::force_at(d.get(), delta);
+            EXPECT_LE(f, lawref::virgin(law.get(), R, delta).force) << xm << " at " << i;
+        }
     }
+  }
 }
 
 TEST(FemTable, ResidualOverlapGrowsWithTheMaximumAndStaysBelowIt) {
-    auto law = lawref::make_law(EPC_LAW_FEM_TABLE, lawref::steel_on_flat());
+  for (const double calibration : {1.0, 2.0}) {
+    SCOPED_TRACE("calibration " + std::to_string(calibration));
+    auto law = lawref::make_law(EPC_LAW_FEM_TABLE, lawref::steel_on_flat(), {calibration});
     const double R = 5e-3, dy = lawref::scales(law.get(), R).yield_overlap;
     double previous = 0;
     for (int i = 1; i <= 200; ++i) {
@@ -289,13 +342,23 @@ TEST(FemTable, ResidualOverlapGrowsWithTheMaximumAndStaysBelowIt) {
         previous = ratio;
     }
     EXPECT_GT(previous, 0.7);
+  }
 }
 
 TEST(FemTable, LoadUnloadReloadCyclesCreateNoEnergy) {
-    auto law = lawref::make_law(EPC_LAW_FEM_TABLE, lawref::steel_on_flat());
+  // Inside and outside the tables' materials (E/sigma_y 10 and 1e5, nu 0.49) and far beyond their overlaps.
+  for (const lawref::Pair& pair : {lawref::steel_on_flat(), lawref::Pair{{200e9, 0.3, 200e9 / 30}, true, {0, 0, 0}},
+                                   lawref::Pair{{200e9, 0.3, 200e9 / 10}, true, {0, 0, 0}},
+                                   lawref::Pair{{200e9, 0.49, 200e9 / 1e5}, true, {0, 0, 0}},
+                                   lawref::identical({70e9, 0.33, 0.3e9})})
+  for (const double calibration : {1.0, 2.0}) {
+    SCOPED_TRACE("calibration " + std::to_string(calibration) + ", E/sigma_y " +
+                 std::to_string(pair.b1.E / pair.b1.sy));
+    auto law = lawref::make_law(EPC_LAW_FEM_TABLE, pair, {calibration});
     const double R = 5e-3, dy = lawref::scales(law.get(), R).yield_overlap;
     // Turning points in δ_y: nested partial cycles, separation, cycles across the table edge (100 δ_y).
-    const std::vector<double> path = {0, 3, 1, 3.5, 0, 30, 20, 30, 25, 60, 0, 90, 110, 80, 130, 0, 400, 300, 400, 0};
+    std::vector<double> path = {0, 3, 1, 3.5, 0, 30, 20, 30, 25, 60, 0, 90, 110, 80, 130, 0, 400, 300, 400, 0};
+    for (double& x : path) x *= std::min(1.0, 0.5 * R / (400 * dy));  // a very soft sphere: up to δ = R/2
     auto c = lawref::make_contact(law.get(), R);
     double work = 0, loading = 0, f_prev = 0;
     for (size_t k = 1; k < path.size(); ++k) {
@@ -315,6 +378,7 @@ TEST(FemTable, LoadUnloadReloadCyclesCreateNoEnergy) {
         }
     }
     EXPECT_GT(work, 0.1 * loading);  // an elastic–plastic law dissipates a good share
+  }
 }
 
 TEST(FemTable, BadStatesAreRejectedAndLeaveTheContactUntouched) {
@@ -331,5 +395,128 @@ TEST(FemTable, BadStatesAreRejectedAndLeaveTheContactUntouched) {
         EXPECT_EQ(epc_contact_set_state(c.get(), bad.data(), 3), EPC_ERR_INVALID_STATE);
         EXPECT_NE(std::string(epc_last_error()).find("elastic_recovery_m_or_0"), std::string::npos) << epc_last_error();
         EXPECT_EQ(lawref::get_state(law.get(), c.get()), before);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------------- table 2
+// Table 2 (calibration 2, the default) against the whole-hemisphere FEM (core/calibration/fem_hemisphere: NLGEOM,
+// δ = approach of the centre). Grid cases (role fit, kind cyclic) are in the table; held-out cases (role holdout)
+// are not. Every case in the folder is compared, so a case added to the grid and the table regenerated is tested.
+namespace {
+
+const char* const hemisphere = "../fem_hemisphere/";  // relative to EPC_FEM_DATA_DIR (core/calibration/fem_data)
+constexpr double table2_top = 200.0;                   // the table's last loading knot, in δ_y
+
+std::vector<std::string> hemisphere_cases(const std::string& role) {
+    std::vector<std::string> out;
+    const std::filesystem::path dir = std::filesystem::path(EPC_FEM_DATA_DIR) / hemisphere;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        const std::string name = entry.path().filename().string();
+        if (entry.path().extension() != ".csv" || name[0] != 'r') continue;
+        std::ifstream in(entry.path());
+        std::string line, got_role, kind;
+        while (std::getline(in, line) && line.rfind("# ", 0) == 0) {
+            if (line.rfind("# role: ", 0) == 0) got_role = line.substr(8);
+            if (line.rfind("# kind: ", 0) == 0) kind = line.substr(8);
+        }
+        if (got_role == role && kind == "cyclic") out.push_back(name);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+}  // namespace
+
+TEST(FemTable2AgainstFem, ReproducesTheGridCasesItIsBuiltFrom) {
+    // The table holds the sawtooth-free trend of each case (the raw force carries an element-crossing sawtooth,
+    // single points to ~2 %), the FEM residual overlaps and unloading shapes at the knots x_m = 1, 2, 5, 10, 20, 50,
+    // 100, 150, 200; between knots the residual and shape are interpolated in ln x_m.
+    const std::vector<std::string> cases = hemisphere_cases("fit");
+    ASSERT_GE(cases.size(), 7u);
+    for (const std::string& name : cases) {
+        const Errors e = compare(hemisphere + name, "fit", 2, table2_top);
+        EXPECT_LE(e.loading_rms, 0.006) << name;
+        EXPECT_LE(e.loading_max, 0.025) << name;
+        EXPECT_LE(e.elastic_max, 0.006) << name;
+        EXPECT_LE(e.residual, 0.015) << name;
+        EXPECT_LE(e.unloading_shape, 0.02) << name;
+        EXPECT_LE(e.unloading, 0.025) << name;
+        EXPECT_LE(e.reloading_shape, 0.02) << name;
+        EXPECT_LE(e.reloading, 0.025) << name;
+        EXPECT_GE(e.residuals, 3) << name;
+    }
+}
+
+TEST(FemTable2AgainstFem, HeldOutCases) {
+    // Measured limits (the target is 2 % of F_max; see core/calibration/README.md for what misses it and why):
+    // r150_nu35 lies between grid rows that have data up to its 200 δ_y; r60_nu22 leans on the E/σ_y = 30 row,
+    // whose FEM stops at δ/R = 0.1 (17 δ_y), so at 20–70 δ_y it is the table's continuation of that row.
+    struct Limits {
+        double loading_max, loading_rms, residual, unloading, reloading;
+    };
+    const std::map<std::string, Limits> limits = {
+        {"r150_nu35.csv", {0.025, 0.007, 0.01, 0.025, 0.025}},  // measured 2.30, 0.57, 0.54, 2.21, 2.21 %
+        {"r60_nu22.csv", {0.055, 0.012, 0.04, 0.10, 0.04}},     // measured 5.12, 1.04, 3.46, 9.42, 3.55 %
+    };
+    const std::vector<std::string> cases = hemisphere_cases("holdout");
+    ASSERT_GE(cases.size(), 2u);
+    for (const std::string& name : cases) {
+        const Errors e = compare(hemisphere + name, "holdout", 2, table2_top);
+        const Limits l = limits.count(name) ? limits.at(name) : limits.at("r150_nu35.csv");
+        EXPECT_LE(e.loading_max, l.loading_max) << name;
+        EXPECT_LE(e.loading_rms, l.loading_rms) << name;
+        EXPECT_LE(e.elastic_max, 0.006) << name;
+        EXPECT_LE(e.residual, l.residual) << name;
+        EXPECT_LE(e.unloading, l.unloading) << name;
+        EXPECT_LE(e.reloading, l.reloading) << name;
+        EXPECT_GE(e.residuals, 2) << name;
+    }
+}
+
+TEST(FemTable2AgainstFem, BeyondTheTableTheErrorIsReportedNotHidden) {
+    // r150_nu35 goes on to 422 δ_y (δ/R = 0.1), beyond every grid case's data (the grid stops at 150–200 δ_y):
+    // there the law is the tangent of the table, stiffer than the FEM. Bounded here as measured, so that a change
+    // that makes it worse is seen.
+    const Errors e = compare(std::string(hemisphere) + "r150_nu35.csv", "holdout", 2, table2_top);
+    EXPECT_GT(e.loading_max_beyond, 0.0);
+    EXPECT_LE(e.loading_max_beyond, 0.22);  // measured 19.4 %
+    EXPECT_LE(e.unloading_beyond, 0.27);    // measured 24.2 % of F_max
+}
+
+TEST(FemTable2, CalibrationZeroIsTheNewestAndOneKeepsTable1) {
+    const lawref::Pair pair = lawref::identical({70e9, 0.33, 0.3e9});
+    auto newest = lawref::make_law(EPC_LAW_FEM_TABLE, pair), zero = lawref::make_law(EPC_LAW_FEM_TABLE, pair, {0.0}),
+         two = lawref::make_law(EPC_LAW_FEM_TABLE, pair, {2.0}), one = lawref::make_law(EPC_LAW_FEM_TABLE, pair, {1.0});
+    const double R = 2.5e-3, dy = lawref::scales(two.get(), R).yield_overlap;
+    auto c0 = lawref::make_contact(newest.get(), R), cz = lawref::make_contact(zero.get(), R),
+         c2 = lawref::make_contact(two.get(), R), c1 = lawref::make_contact(one.get(), R);
+    double largest_difference = 0;
+    for (double x : {0.5, 3.0, 20.0, 12.0, 25.0, 60.0, 10.0, 0.0, 80.0}) {
+        const double f2 = lawref::force_at(c2.get(), x * dy);
+        EXPECT_EQ(lawref::force_at(c0.get(), x * dy), f2) << x;
+        EXPECT_EQ(lawref::force_at(cz.get(), x * dy), f2) << x;
+        const double f1 = lawref::force_at(c1.get(), x * dy);
+        if (f2 > 0) largest_difference = std::max(largest_difference, std::fabs(f1 / f2 - 1));
+    }
+    EXPECT_GT(largest_difference, 0.005);  // two different FEM data sets
+}
+
+TEST(FemTable2, FiniteSphereTermIsC1AtYieldAndVanishesForHardMaterials) {
+    for (const double e_over_sy : {30.0, 60.0, 300.0, 1e4}) {
+        auto law = lawref::make_law(EPC_LAW_FEM_TABLE, lawref::Pair{{200e9, 0.3, 200e9 / e_over_sy}, true, {0, 0, 0}});
+        const double R = 1e-3, dy = lawref::scales(law.get(), R).yield_overlap;
+        const lawref::Sample below = lawref::virgin(law.get(), R, dy), above = lawref::virgin(law.get(), R, dy * (1 + 1e-9));
+        EXPECT_EQ(below.branch, EPC_BRANCH_ELASTIC);
+        EXPECT_EQ(above.branch, EPC_BRANCH_PLASTIC);
+        EXPECT_LE(lawref::relative_jump(below.force, above.force), 2e-9) << e_over_sy;
+        EXPECT_NEAR(above.stiffness / below.stiffness, 1.0, 1e-8) << e_over_sy;
+        // Below yield F/F_Hertz − 1 = κ a/R (the FEM's finite-sphere stiffening, core/calibration/README.md): at
+        // least 0 and, on a flat, at most 0.5 a/R (κ ≤ 0.45 in the table, a/R = sqrt(δ/R)).
+        const double Es = lawref::effective_modulus(lawref::Pair{{200e9, 0.3, 200e9 / e_over_sy}, true, {0, 0, 0}});
+        for (double x : {0.1, 0.5, 1.0}) {
+            const double ratio = lawref::virgin(law.get(), R, x * dy).force / lawref::hertz_force(Es, R, x * dy) - 1;
+            EXPECT_GE(ratio, 0.0) << e_over_sy << " " << x;
+            EXPECT_LE(ratio, 0.5 * std::sqrt(x * dy / R)) << e_over_sy << " " << x;
+        }
     }
 }
