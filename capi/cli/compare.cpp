@@ -15,8 +15,9 @@ namespace epcontact::cli {
 namespace {
 
 constexpr const char* reference_law = "fem_table";
-// The material grid of the FEM behind fem_table (docs/physics.md, "fem_table"); outside it the table clamps.
-constexpr double grid_min_e_over_sy = 50, grid_max_e_over_sy = 2000, grid_min_nu = 0.2, grid_max_nu = 0.4;
+// The material grid of the FEM behind fem_table's default table (table 2, docs/physics.md "fem_table"); outside it
+// the table clamps.
+constexpr double grid_min_e_over_sy = 30, grid_max_e_over_sy = 3000, grid_min_nu = 0.15, grid_max_nu = 0.45;
 
 struct Column {
     std::string name;
@@ -34,7 +35,7 @@ void warn_outside_grid(const epc_material& m, const char* which) {
     const double ratio = m.youngs_modulus / m.yield_stress;
     if (ratio < grid_min_e_over_sy || ratio > grid_max_e_over_sy || m.poisson_ratio < grid_min_nu ||
         m.poisson_ratio > grid_max_nu)
-        std::printf("# %s: E/sigma_y = %.4g, nu = %.4g is outside the FEM grid (E/sigma_y 50-2000, nu 0.2-0.4): "
+        std::printf("# %s: E/sigma_y = %.4g, nu = %.4g is outside the FEM grid (E/sigma_y 30-3000, nu 0.15-0.45): "
                     "fem_table uses the grid's nearest edge there\n", which, ratio, m.poisson_ratio);
 }
 

@@ -104,8 +104,14 @@ def test_errors_name_the_flag_and_value():
 FEM_CASE = ["--youngs-modulus", "200e9", "--poisson-ratio", "0.3", "--yield-stress", "1e9", "--radius", "0.001"]
 
 
-def compare_table(*extra):
-    out = run("compare", *FEM_CASE, *extra).stdout
+# The material of the held-out case r150_nu35 of the whole-hemisphere FEM (E/σ_y = 150, ν = 0.35; not in the table
+# of fem_table's default calibration, which is built from that FEM).
+HEMISPHERE_CASE = ["--youngs-modulus", "200e9", "--poisson-ratio", "0.35", "--yield-stress", str(200e9 / 150),
+                   "--radius", "0.001"]
+
+
+def compare_table(*extra, case=FEM_CASE):
+    out = run("compare", *case, *extra).stdout
     lines = out.splitlines()
     data = [line for line in lines if not line.startswith("#")]
     errors = {}
@@ -116,9 +122,10 @@ def compare_table(*extra):
     return rows("\n".join(data)), errors
 
 
-def fem_virgin_curve(tag="r200_nu30"):
-    """(overlap, force) of the FEM case's virgin loading, in path order (rows that set a new maximum)."""
-    path = os.path.join(os.environ["EPC_FEM_DATA"], f"{tag}.csv")
+def fem_virgin_curve(tag="r200_nu30", folder="."):
+    """(overlap, force) of the FEM case's virgin loading, in path order (rows that set a new maximum); folder is
+    relative to EPC_FEM_DATA (core/calibration/fem_data)."""
+    path = os.path.join(os.environ["EPC_FEM_DATA"], folder, f"{tag}.csv")
     with open(path, encoding="utf-8") as f:
         table = rows("".join(line for line in f if not line.startswith("#")))
     overlap = [float(r["overlap_m"]) for r in table]
@@ -149,10 +156,11 @@ def test_compare_prints_every_law_along_the_path():
 
 
 def test_compare_reference_is_the_fem_and_the_errors_are_its():
-    table, errors = compare_table()
-    # fem_table's virgin loading against the raw FEM of this held-out case, interpolated linearly between its
-    # points: within the 3 % the FEM's element-crossing sawtooth allows (docs/physics.md, "Our FEM").
-    fem = fem_virgin_curve()
+    table, errors = compare_table(case=HEMISPHERE_CASE)
+    # fem_table's virgin loading (its default table, from the whole-hemisphere FEM) against the raw FEM of this
+    # held-out case, interpolated linearly between its points: within the 3 % the FEM's element-crossing sawtooth
+    # allows (core/calibration/README.md measures 2.3 % at most up to 200 δ_y; the path goes to 100 δ_y).
+    fem = fem_virgin_curve("r150_nu35", "../fem_hemisphere")
     top = 0.0
     for r in table:
         d = float(r["overlap_m"])
