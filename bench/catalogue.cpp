@@ -32,7 +32,8 @@ LawPtr create_law(std::int32_t id, EffectChoice choice) {
     config.restitution = 0.5;
     config.friction_coefficient = 0.3;
     config.rolling_friction = 0.05;
-    config.surface_energy = 0.5; // J/m², each surface (adhesion)
+    // J/m², each surface; only with the adhesion effect (a surface energy without it is refused, not ignored)
+    if (choice.effects & EPC_EFFECT_ADHESION) config.surface_energy = 0.5;
     epc_law* law = nullptr;
     check(epc_law_create(&config, &law), "epc_law_create(law " + std::to_string(id) + ", effects " +
                                              std::to_string(choice.effects) + ")");

@@ -118,6 +118,7 @@ TEST_P(MagnitudeBounds, CornersGiveFiniteAnswers) {
                             // to the step cap, seconds per impact; adhesive impacts are tested in tests/effects.
                             epc_law_config plain = c;
                             plain.effects &= ~EPC_EFFECT_ADHESION;
+                            plain.surface_energy = 0.0;  // a surface energy without the effect is refused
                             epc_law* plain_raw = nullptr;
                             ASSERT_EQ(epc_law_create(&plain, &plain_raw), EPC_OK) << epc_last_error();
                             stress::LawPtr plain_law(plain_raw);
