@@ -203,13 +203,15 @@ struct Adhesion {
         const NormalResponse hertz = local > 0.0 ? hertz_response(effective_modulus, radius, local, Branch::elastic)
                                                  : NormalResponse{};
         double correction = jkr.force - hertz.force, correction_stiffness = jkr.stiffness - hertz.stiffness;
-        if (moving) {
+        // The central differences need a step that moves the overlap: at subnormal overlaps 1e-6 δ rounds to 0
+        // (0/0), and there the correction's energy is nothing anyway, so the curve is taken as not moving.
+        const double h = 1e-6 * in.overlap;
+        if (moving && h > 0.0 && in.overlap - h < in.overlap && in.overlap + h > in.overlap) {
             // Loading: the force is the derivative of the adhesive energy Φ(u_m(δ); R_p(δ)) of the curve through the
             // current maximum, dΦ/dδ = (F_JKR − F_Hertz) du_m/dδ + ∂Φ/∂R dR_p/dδ with ∂Φ/∂R = (4Φ − u F)/(3R)
             // (Φ = π w R δ_s φ(u/δ_s), δ_s ∝ R^{1/3}), the rates by central differences along the law's own
             // loading curve. So the work adhesion does on approach is exactly the energy of the curve the contact
             // unloads along: no closed cycle gains energy.
-            const double h = 1e-6 * in.overlap;
             const Curve below = curve_through(effective_modulus, virgin(in.overlap - h), in.overlap - h,
                                               in.effective_radius);
             const Curve above = curve_through(effective_modulus, virgin(in.overlap + h), in.overlap + h,
