@@ -432,7 +432,7 @@ TEST(Adhesion, WaltonBraunOnAVerySoftSphereReboundsBelowItsBareRestitution) {
     EXPECT_LE(r.restitution, std::sqrt(2.0 / 3.0) + 1e-3);
 }
 
-// The elastic limit is JKR for every law that has one: loaded below yield (0.3 δ_y), every law's contact pulls at
+// The elastic limit is JKR for every law whose elastic branch is Hertz: loaded below yield (0.3 δ_y), every law's contact pulls at
 // most −(3/2) π w R* = −3πΓR* at JKR's a³ = 9π w R*²/(8E*) (JKR 1971), and ends at δ_f with −(5/6) π w R*.
 TEST(Adhesion, BelowYieldEveryLawIsJkr) {
     const ref::Pair pair = ref::steel_on_flat();  // δ_y ≫ δ_s: the JKR curve lies below yield
@@ -444,7 +444,14 @@ TEST(Adhesion, BelowYieldEveryLawIsJkr) {
         const double d_f = -0.75 * std::cbrt(M_PI * M_PI * w * w * R / (E * E));
         for (int32_t id : {EPC_LAW_HERTZ, EPC_LAW_THORNTON, EPC_LAW_RATHBONE, EPC_LAW_JACKSON_GREEN, EPC_LAW_BRAKE,
                            EPC_LAW_KOGUT_ETSION, EPC_LAW_FEM_TABLE}) {
-            auto law = adhesive_law(id, pair, gamma);
+            // rathbone and fem_table with calibration 1, whose elastic branch is Hertz: their newest calibrations
+            // follow the FEM's finite sphere below yield, stiffer than Hertz by a term in a/R (docs/physics.md).
+            epc_law_config c = adhesive_config(id, pair, gamma);
+            if (id == EPC_LAW_RATHBONE || id == EPC_LAW_FEM_TABLE)
+                ASSERT_EQ(epc_law_config_set_parameter(&c, "calibration", 1.0), EPC_OK) << epc_last_error();
+            epc_law* handle = nullptr;
+            ASSERT_EQ(epc_law_create(&c, &handle), EPC_OK) << epc_last_error();
+            const ref::LawPtr law(handle);
             epc_law_scales s{};
             s.struct_size = sizeof s;
             ASSERT_EQ(epc_law_scales_get(law.get(), R, &s), EPC_OK);
