@@ -46,8 +46,10 @@ void where_each(bool mask, F&& f, V&... values) {
 // The one-contact updates (a law's update and the composite's) are EPC_SCALAR_INLINE: inlined into their caller
 // with everything they call, so the handle pays no call into the law and builds no output it does not return (GCC
 // left them out of line, costing Hertz about 18 instructions per call on the handle path, measured with callgrind).
-// Only the double instantiation: the vector kernel flattens its own (core/src/vector_batch.cpp). Sanitizer and
-// fuzzing builds (EPC_NO_FLATTEN, kernels/batch.hpp says why) leave inlining to the compiler.
+// Only the double instantiation: the vector kernel flattens its own (core/src/vector_batch.cpp); forcing
+// update_lanes itself inline there gave wrong AVX2 results with GCC 12 (the handle-against-vector stress tests
+// check every instruction set bit for bit). Sanitizer and fuzzing builds (EPC_NO_FLATTEN, kernels/batch.hpp says
+// why) leave inlining to the compiler.
 #if defined(EPC_NO_FLATTEN)
 #define EPC_SCALAR_INLINE inline
 #else
