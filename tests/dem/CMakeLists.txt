@@ -5,7 +5,8 @@ add_executable(epc_dem_tests dem_support.cpp test_dem_impacts.cpp ${PROJECT_SOUR
 target_include_directories(epc_dem_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/laws)
 target_link_libraries(epc_dem_tests PRIVATE epcontact GTest::gtest_main)
 target_compile_options(epc_dem_tests PRIVATE -Wall -Wextra)
-target_compile_definitions(epc_dem_tests PRIVATE EPC_FEM_DATA_DIR="${PROJECT_SOURCE_DIR}/core/calibration/fem_data")
+target_compile_definitions(epc_dem_tests PRIVATE EPC_FEM_DATA_DIR="${PROJECT_SOURCE_DIR}/core/calibration/fem_data"
+                                                  EPC_FEM_HEMISPHERE_DIR="${PROJECT_SOURCE_DIR}/core/calibration/fem_hemisphere")
 if(TARGET epcontact_cli)
   target_compile_definitions(epc_dem_tests PRIVATE EPC_CLI_PATH="$<TARGET_FILE:epcontact_cli>")
   add_dependencies(epc_dem_tests epcontact_cli)

@@ -7,17 +7,13 @@
 #include <fstream>
 #include <sstream>
 
-#ifndef EPC_FEM_DATA_DIR
-#error "EPC_FEM_DATA_DIR must name core/calibration/fem_data"
-#endif
-
 namespace dem {
 
 // ---- FEM data ---------------------------------------------------------------------------------------------------
-FemCase read_fem_case(const std::string& file) {
+FemCase read_fem_case(const std::string& folder, const std::string& file) {
     FemCase c;
     c.file = file;
-    const epc_test::FemCase raw = epc_test::read_fem_case(file);
+    const epc_test::FemCase raw = epc_test::read_fem_case(folder, file);
     c.header = raw.header;
     c.points = raw.points;
     auto number = [&](const char* key) { return std::stod(c.header.at(key)); };
@@ -27,9 +23,17 @@ FemCase read_fem_case(const std::string& file) {
     c.R = number("R_m");
     c.delta_y = number("delta_y_m");
     c.F_y = number("F_y_N");
+    {  // "[5, 20, 50, 100]"
+        std::string list = c.header.count("maxima_delta_over_delta_y") ? c.header.at("maxima_delta_over_delta_y") : "";
+        for (char& ch : list)
+            if (ch == '[' || ch == ']' || ch == ',') ch = ' ';
+        std::istringstream in(list);
+        for (double x; in >> x;) c.nominal_maxima.push_back(x);
+    }
 
     // Split the path. Each cycle starts with an unloading from the last virgin point; a cycle whose force reaches
-    // zero is a full unloading (cycle 2 of the grid path is a partial one, to half the force, and is dropped).
+    // zero is a full unloading (cycle 2 of both grid paths is a partial one at 20 δ_y, to half the force, re-loaded
+    // back to its maximum and dropped here).
     c.virgin.push_back({0.0, 0.0});
     std::map<int, FemUnloading> cycles;
     std::map<int, bool> reached_zero;
@@ -48,7 +52,7 @@ FemCase read_fem_case(const std::string& file) {
         }
         if (p.phase == "unloading") {
             if (reached_zero[p.cycle]) continue;
-            // Zero force: up to the FEM's noise, far below its smallest loaded value (1e-3 N at r200).
+            // Zero force: up to the FEM's noise (|F| ≤ 2e-12 F_max), far below its smallest loaded value.
             const bool zero = force <= 1e-9 * u.max_force;
             u.branch.push_back({p.overlap, zero ? 0.0 : force});
             reached_zero[p.cycle] = zero;
@@ -110,16 +114,16 @@ std::vector<Expected> fem_expectations(const FemCase& fem, int first, int last, 
 }
 
 // ---- laws and handles -------------------------------------------------------------------------------------------
-LawPtr make_law(int32_t law, const FemCase& fem, bool pair) {
+LawPtr make_law(int32_t law, const FemCase& fem, bool pair, double calibration) {
     epc_law_config cfg;
     EXPECT_EQ(epc_law_config_init(&cfg), EPC_OK);
     cfg.law = law;
     cfg.second_body = pair ? EPC_BODY_SPHERE : EPC_BODY_RIGID_FLAT;
     cfg.material1 = epc_material{fem.E, fem.nu, fem.sigma_y};
     cfg.material2 = cfg.material1;
-    // These suites compare with core/calibration/fem_data (the truncated-region, small-strain FEM): rathbone runs
-    // with the constants fitted to it, calibration 1 (the default, 2, is fitted to the whole-hemisphere FEM).
-    if (law == EPC_LAW_RATHBONE) EXPECT_EQ(epc_law_config_set_parameter(&cfg, "calibration", 1.0), EPC_OK) << epc_last_error();
+    // Each FEM reference is compared with the calibration fitted to it (the caller's choice).
+    if (law == EPC_LAW_RATHBONE || law == EPC_LAW_FEM_TABLE)
+        EXPECT_EQ(epc_law_config_set_parameter(&cfg, "calibration", calibration), EPC_OK) << epc_last_error();
     epc_law* handle = nullptr;
     EXPECT_EQ(epc_law_create(&cfg, &handle), EPC_OK) << epc_last_error();
     return LawPtr(handle);

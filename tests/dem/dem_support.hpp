@@ -1,5 +1,6 @@
-// Support for the DEM validation tests (tests/dem): the held-out CalculiX FEM curves of core/calibration/fem_data
-// turned into quasi-static impact energies, a two-body velocity-Verlet DEM driven through the public C ABI only
+// Support for the DEM validation tests (tests/dem): the held-out CalculiX FEM curves of core/calibration/fem_hemisphere
+// (whole hemisphere, finite strain, δ = approach of the centre) and core/calibration/fem_data (truncated region, small
+// strain) turned into quasi-static impact energies, a two-body velocity-Verlet DEM driven through the public C ABI only
 // (epc_contact_update on one handle that lives across impacts), and the quasi-static work of a law along an overlap
 // path. Nothing here includes core/: the references are the FEM data, the energy balance, and closed forms written
 // from docs/physics.md (Thornton, Hertz).
@@ -38,7 +39,8 @@ struct FemCase {
     std::map<std::string, std::string> header;
     double E = 0, nu = 0, sigma_y = 0, R = 0, delta_y = 0, F_y = 0;
     std::vector<Point> virgin;             // the virgin (envelope) curve from (0, 0), strictly increasing overlap
-    std::vector<FemUnloading> unloadings;  // full unloadings in path order (maxima ≈ 5, 20, 50, 100 δ_y)
+    std::vector<FemUnloading> unloadings;  // full unloadings in path order (the header's maxima_delta_over_delta_y)
+    std::vector<double> nominal_maxima;    // that header list, in δ_y
     std::vector<FemPoint> points;
 
     // Work of the virgin curve from 0 to δ (trapezoid on the FEM points, linear between them).
@@ -51,7 +53,8 @@ struct FemCase {
     static double reload_work(const FemUnloading& u);
 };
 
-FemCase read_fem_case(const std::string& file);
+// `folder` is EPC_FEM_HEMISPHERE_DIR or EPC_FEM_DATA_DIR.
+FemCase read_fem_case(const std::string& folder, const std::string& file);
 
 // FEM-derived expectation of one impact of a sequence (quasi-static energy balance, see the test file).
 struct Expected {
@@ -75,8 +78,10 @@ struct ContactDeleter {
 using LawPtr = std::unique_ptr<epc_law, LawDeleter>;
 using ContactPtr = std::unique_ptr<epc_contact, ContactDeleter>;
 
-// The FEM material against a rigid flat (pair = false) or against an identical sphere (pair = true).
-LawPtr make_law(int32_t law, const FemCase& fem, bool pair);
+// The FEM material against a rigid flat (pair = false) or against an identical sphere (pair = true); `calibration`
+// is the law parameter of rathbone and fem_table (0 = the newest, fitted to fem_hemisphere; 1 = that of 0.1.0,
+// fitted to fem_data) and is not passed to other laws.
+LawPtr make_law(int32_t law, const FemCase& fem, bool pair, double calibration);
 ContactPtr make_contact(const epc_law* law, double effective_radius);
 epc_law_scales law_scales(const epc_law* law, double effective_radius);
 double update(epc_contact* c, double overlap);

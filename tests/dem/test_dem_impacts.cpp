@@ -1,26 +1,31 @@
 // DEM validation of the Rathbone-type law: repeated impacts of two identical spheres on one contact (the
 // second impact re-loads the contact the first one deformed) and the restitution-versus-velocity curve of a sphere
-// on a rigid wall, against expectations derived from the HELD-OUT CalculiX cases (core/calibration/fem_data:
-// r200_nu30 = E/σ_y 200, ν 0.3 and r300_nu25 = E/σ_y 300, ν 0.25; role "holdout", not used by the fit), with
-// Thornton (1997) beside it. Everything goes through the public C header.
+// on a rigid wall, against expectations derived from HELD-OUT CalculiX cases (role "holdout", used by no fit), with
+// Thornton (1997) beside it. Everything goes through the public C header. Two FEM references, each against the
+// calibration fitted to it:
+//  * core/calibration/fem_hemisphere (whole hemisphere, finite strain, δ = approach of the centre: the overlap a DEM
+//    code computes), r60_nu22 = E/σ_y 60, ν 0.22 (maxima 5, 20, 50, 69.5 δ_y = δ/R 0.1) and r150_nu35 = E/σ_y 150,
+//    ν 0.35 (5, 20, 50, 100, 150, 422 δ_y = δ/R 0.1), against rathbone's default, calibration 0 (= 2);
+//  * core/calibration/fem_data (truncated region, small strain, compliance-corrected overlap), r200_nu30 and
+//    r300_nu25 (5, 20, 50, 100 δ_y), against calibration 1 (the constants of 0.1.0, fitted to it), kept so that the
+//    0.1.0 law stays validated against the data it was built from.
 //
 // References (none is an output of the code under test):
 //  * FEM, by quasi-static energy balance. The FEM is an elastic–perfectly plastic sphere on a rigid flat, loaded to
-//    ≈ 5, 20, 50, 100 δ_y, fully unloaded after each maximum and re-loaded along the unloading branch past it. With
-//    W_load(δ_m) = ∫_0^{δ_m} F_virgin dδ and W_unl(δ_m) = the work the unloading branch from δ_m returns (trapezoid on
-//    the FEM points), an impact with ½ m* v² = W_load(δ_m) reaches δ_m and rebounds with e = √(W_unl/W_load).
-//    A further impact on the same contact with ½ m* v² = W_unl(δ_m1) + ∫_{δ_m1}^{δ_m2} F_virgin re-loads along the
-//    first unloading branch (taking its work back), goes on up the virgin curve to δ_m2 and rebounds with
-//    e2 = √(W_unl(δ_m2) / KE2): exactly the FEM's load path. Quasi-static: inertia inside the spheres (waves) and
-//    rate effects are ignored, as every DEM contact law does. Quadrature: halving the FEM point density changes the
-//    integrals by ≤ 0.5 % (sawtooth included), so the trapezoid on all points is good to ≈ 0.15 %. The FEM's own
-//    increment bias (virgin forces ≈ 1.5–1.8 % low at 50–100 δ_y, calibration README) is shared by the law, which
-//    was fitted to it, and cancels largely in e (a ratio of works).
+//    the maxima of its header, fully unloaded after each maximum and re-loaded along the unloading branch past it.
+//    With W_load(δ_m) = ∫_0^{δ_m} F_virgin dδ and W_unl(δ_m) = the work the unloading branch from δ_m returns
+//    (trapezoid on the FEM points), an impact with ½ m* v² = W_load(δ_m) reaches δ_m and rebounds with
+//    e = √(W_unl/W_load). A further impact on the same contact with ½ m* v² = W_unl(δ_m1) + ∫_{δ_m1}^{δ_m2} F_virgin
+//    re-loads along the first unloading branch (taking its work back), goes on up the virgin curve to δ_m2 and
+//    rebounds with e2 = √(W_unl(δ_m2) / KE2): exactly the FEM's load path. Quasi-static: inertia inside the spheres
+//    (waves) and rate effects are ignored, as every DEM contact law does. Quadrature: halving the FEM point density
+//    changes the integrals by ≤ 0.5 % (sawtooth included), so the trapezoid on all points is good to ≈ 0.15 %.
 //  * Two identical spheres are the symmetric problem: the mid-plane is a frictionless rigid flat for each sphere, so
 //    at the same force the total overlap is twice the single-sphere overlap and the contact work is twice the
 //    sphere-on-flat work (Hertz check: E* = E′/2, R* = R/2 give F = (4/3)(E′/2)√(R/2) δ^{3/2} = (4/3)E′√R (δ/2)^{3/2}).
 //    With m* = m/2 the pair's relative motion m* δ̈ = −F(δ) is, for δ = 2δ_f, the sphere-on-flat motion m δ̈_f =
-//    −F_f(δ_f): the pair at relative speed 2v is the sphere on the wall at v, step for step.
+//    −F_f(δ_f): the pair at relative speed 2v is the sphere on the wall at v, step for step. (For the hemisphere FEM
+//    δ_f is the approach of one centre to the mid-plane, so 2δ_f is the change of the centre distance.)
 //  * The DEM's own energy balance: the relative kinetic energy lost in an impact must equal the area enclosed by the
 //    law's own quasi-static curve along the same path (computed on a separate handle, 2·10^5 trapezoid steps per
 //    segment), to 1e-5 of the impact energy.
@@ -28,14 +33,22 @@
 //    Eqs. 1–3, docs/physics.md "thornton"): the DEM must reproduce its δ_max and e to 1e-4 — a check of the integrator
 //    independent of the Rathbone law.
 //
-// Tolerances against the FEM (a priori, from the law's held-out errors in core/calibration/README.md: loading
-// ≤ 2.5 % raw, residual overlap ≤ 0.8 % (3 % in test_rathbone), unloading shape ≤ 1.9 % of F_max):
-//  * δ_max within 2.5 %: at a given energy a force error f moves δ_max by ≈ f/(1 + n), n ≈ 1.2–1.5 the local
-//    exponent, so 2.5 % is conservative even for the worst raw loading error.
-//  * e within 4 %: e² = W_unl/W_in; a loading error mostly cancels (it moves F_m and δ_m in opposite directions at
-//    fixed energy), what remains is W_unl ∝ F_m (δ_m − δ_res)·shape: a residual-overlap error dρ enters W_unl times
-//    ρ/(1 − ρ) (≈ 2.6 at 100 δ_y, ρ ≈ 0.72), i.e. 0.8 % → 2 % in W_unl → 1 % in e, and a shape error of ≤ 1.9 % of F_max
-//    on a branch enclosing ≈ 0.43 F_m u_m can move W_unl by a few %, i.e. ≈ 2 % in e. 4 % covers their sum.
+// Tolerances against the FEM, a priori from each calibration's held-out errors in core/calibration/README.md; a force
+// error f at a given energy moves δ_max by ≈ f/(1 + n), n ≈ 1.2–1.5 the local exponent; e² = W_unl/W_in, where a
+// loading error mostly cancels (it moves F_m and δ_m in opposite directions at fixed energy) and what remains is
+// W_unl ∝ F_m (δ_m − δ_res)·shape: a residual-overlap error dρ enters W_unl times ρ/(1 − ρ), a shape error of s F_max
+// on a branch enclosing ≈ 0.43 F_m u_m moves W_unl by ≈ s/0.43.
+//  * fem_data, calibration 1 (loading ≤ 2.5 % raw, residual ≤ 0.8 %, unloading shape ≤ 1.9 % of F_max): δ_max within
+//    2.5 % (≤ 1.1 % expected), e within 4 % (residual 0.8 % at ρ ≈ 0.72 → 2 % in W_unl → 1 % in e; shape ≈ 2 % in e).
+//  * fem_hemisphere, calibration 0 = 2, up to 150 δ_y (loading ≤ 2.7 % of the trend and 3.5 % raw at r60_nu22, ≤ 2.0 %
+//    of the trend at r150_nu35 to 150 δ_y; residual ≤ 1.95 % at ρ = 0.26 (5 δ_y), ≤ 0.82 % at ρ = 0.53–0.81;
+//    unloading shape ≤ 1.55 % of F_max): δ_max within 2.5 % (≤ 1.6 % expected), e within 4 % (residual ≤ 0.35 %
+//    at 5 δ_y, ≤ 1.8 % at 150 δ_y (0.56 % × 4.3) in e; shape ≤ 1.8 % in e).
+//  * Impacts beyond the fitted range (a maximum above the largest fit-case maximum, 100 δ_y for fem_data, 203 δ_y for
+//    fem_hemisphere: r150_nu35's last cycle at 422 δ_y) are an extrapolation of the law: its documented errors there
+//    (residual −5.3 % at ρ = 0.91, i.e. × 10.6 in W_unl, loading +5.4 %) put e up to ≈ 30 % off and δ_max ≈ 2.5 %
+//    off. Asserted there: δ_max within 5 %, e within 40 %, and everything that does not depend on the law's
+//    accuracy (energy balance, Thornton's closed form, symmetry, re-loading retracing the previous unloading).
 // Run time: a few seconds (≈ 4000 steps per contact, dt = t_Hertz/4000 at the fastest impact of a sequence).
 #include <gtest/gtest.h>
 
@@ -51,19 +64,49 @@
 #ifndef EPC_CLI_PATH
 #error "EPC_CLI_PATH must name the epcontact command-line tool"
 #endif
+#ifndef EPC_FEM_DATA_DIR
+#error "EPC_FEM_DATA_DIR must name core/calibration/fem_data"
+#endif
+#ifndef EPC_FEM_HEMISPHERE_DIR
+#error "EPC_FEM_HEMISPHERE_DIR must name core/calibration/fem_hemisphere"
+#endif
 
 using namespace dem;
 
 namespace {
 
-constexpr double kDensity = 7850.0;         // kg/m³; only sets the velocity scale (KE = ½ m* v²)
-constexpr double kDeltaMaxTolerance = 0.025;
-constexpr double kRestitutionTolerance = 0.04;
+constexpr double kDensity = 7850.0;  // kg/m³; only sets the velocity scale (KE = ½ m* v²)
 // Velocity Verlet at dt = t_H/4000 conserves energy to O((ω dt)²) ≈ (π/4000)² ≈ 6e-7 of the impact energy for a smooth
 // force; the kinks of the law (yield, turning point, opening) add errors of the same order. 1e-5 leaves margin.
 constexpr double kEnergyBalanceTolerance = 1e-5;
 constexpr int kPathSteps = 200000;
-const std::array<const char*, 2> kHeldOut{"r200_nu30.csv", "r300_nu25.csv"};
+// The FEM maxima are nominal to a few % (the last increment lands where it lands): DemFemReference asserts 6 %.
+constexpr double kNominalSlack = 0.06;
+
+// One FEM reference and the calibration compared with it (the tolerances are derived in the header comment).
+struct Reference {
+    const char* folder;
+    const char* label;
+    std::array<const char*, 2> held_out;
+    double calibration;       // rathbone's (and fem_table's) calibration parameter
+    double fitted_limit;      // δ_y: the largest maximum of a fit case of this reference
+    double delta_max_tolerance, restitution_tolerance;
+    double reloading_shape_tolerance;  // F/F_max at the same δ/δ_max, DEM re-loading against the FEM's
+    // Beyond fitted_limit (an extrapolation of the law):
+    double delta_max_tolerance_beyond, restitution_tolerance_beyond;
+
+    bool in_fitted_range(double max_overlap_over_dy) const {
+        return max_overlap_over_dy <= fitted_limit * (1 + kNominalSlack);
+    }
+};
+
+// Re-loading shape: fem_data — the 2 % re-loading bound of tests/laws/test_rathbone.cpp (held-out measured ≤ 1.43 %);
+// fem_hemisphere — 3.2 %, the larger held-out re-loading bound of tests/laws/test_rathbone_hemisphere.cpp (3.1 % / 2.9 %;
+// README: measured 2.7 % / 2.5 %, which includes the loading error at δ_max that a shape comparison divides out).
+const Reference kHemisphere{EPC_FEM_HEMISPHERE_DIR, "fem_hemisphere, calibration 0", {"r60_nu22.csv", "r150_nu35.csv"},
+                            0.0, 203.0, 0.025, 0.04, 0.032, 0.05, 0.40};
+const Reference kFemData{EPC_FEM_DATA_DIR, "fem_data, calibration 1", {"r200_nu30.csv", "r300_nu25.csv"},
+                         1.0, 100.0, 0.025, 0.04, 0.02, 0.05, 0.40};
 
 double sphere_mass(const FemCase& fem) { return kDensity * 4.0 / 3.0 * M_PI * std::pow(fem.R, 3); }
 
@@ -129,11 +172,19 @@ ThorntonClosedForm thornton_of(const epc_law* law, double radius_star) {
     return ThorntonClosedForm{s.effective_modulus, s.yield_pressure, radius_star, s.yield_overlap, s.yield_force};
 }
 
-// Repeated impacts of two identical spheres reaching the FEM maxima unloadings[first..last] in turn.
-void check_repeated_impacts(const char* file, int first, int last) {
-    const FemCase fem = read_fem_case(file);
-    ASSERT_EQ(fem.header.at("role"), "holdout") << file;
-    ASSERT_EQ(fem.unloadings.size(), 4u) << file;
+FemCase held_out_case(const Reference& ref, const char* file) {
+    FemCase fem = read_fem_case(ref.folder, file);
+    EXPECT_EQ(fem.header.at("role"), "holdout") << file;
+    EXPECT_EQ(fem.unloadings.size(), fem.nominal_maxima.size()) << file << ": one full unloading per FEM maximum";
+    return fem;
+}
+
+// Repeated impacts of two identical spheres reaching the FEM maxima unloadings[first..last] in turn (last < 0: the
+// last maximum of the path).
+void check_repeated_impacts(const Reference& ref, const char* file, int first, int last) {
+    const FemCase fem = held_out_case(ref, file);
+    ASSERT_FALSE(::testing::Test::HasFailure());
+    if (last < 0) last = static_cast<int>(fem.unloadings.size()) - 1;
     const double mass_star = 0.5 * sphere_mass(fem), dy_flat = fem.delta_y;
     const std::vector<Expected> expected = fem_expectations(fem, first, last, 2.0);  // the pair: 2δ, 2W
     std::vector<double> speeds, wall_speeds, kinetic;
@@ -142,8 +193,10 @@ void check_repeated_impacts(const char* file, int first, int last) {
         wall_speeds.push_back(0.5 * speeds.back());  // the half problem: the sphere on the mid-plane at v/2
         kinetic.push_back(x.kinetic_in);
     }
-    auto rathbone = make_law(EPC_LAW_RATHBONE, fem, true), thornton = make_law(EPC_LAW_THORNTON, fem, true);
-    auto rathbone_wall = make_law(EPC_LAW_RATHBONE, fem, false), thornton_wall = make_law(EPC_LAW_THORNTON, fem, false);
+    const double cal = ref.calibration;
+    auto rathbone = make_law(EPC_LAW_RATHBONE, fem, true, cal), thornton = make_law(EPC_LAW_THORNTON, fem, true, cal);
+    auto rathbone_wall = make_law(EPC_LAW_RATHBONE, fem, false, cal);
+    auto thornton_wall = make_law(EPC_LAW_THORNTON, fem, false, cal);
     const ImpactRun rb = run_sequence(rathbone.get(), fem, true, speeds);
     const ImpactRun th = run_sequence(thornton.get(), fem, true, speeds);
     const ImpactRun rb_wall = run_sequence(rathbone_wall.get(), fem, false, wall_speeds);
@@ -152,8 +205,8 @@ void check_repeated_impacts(const char* file, int first, int last) {
     ASSERT_EQ(rb.impacts.size(), expected.size());
     const std::vector<Expected> th_closed = thornton_of(thornton.get(), fem.R / 2).impacts(kinetic);
 
-    std::printf("\n%s, two identical spheres (R = %g m, m* = %.4g kg, dt = %.3g s): %zu impacts on one contact\n",
-                file, fem.R, mass_star, rb.dt, expected.size());
+    std::printf("\n%s (%s), two identical spheres (R = %g m, m* = %.4g kg, dt = %.3g s): %zu impacts on one contact\n",
+                file, ref.label, fem.R, mass_star, rb.dt, expected.size());
     std::printf("imp v_rel[m/s] | FEM dmax/dy_f  e     | rathbone dmax/dy_f (err)   e (err)        | thornton dmax/dy_f "
                 "(err)    e (err)        | energy residual rb, th | steps rb\n");
     for (size_t k = 0; k < expected.size(); ++k) {
@@ -161,19 +214,21 @@ void check_repeated_impacts(const char* file, int first, int last) {
         const Expected& x = expected[k];
         const double rb_dmax = relative_error(r.max_overlap, x.max_overlap), rb_e = relative_error(r.restitution, x.restitution);
         const double th_dmax = relative_error(t.max_overlap, x.max_overlap), th_e = relative_error(t.restitution, x.restitution);
+        const bool fitted = ref.in_fitted_range(x.max_overlap / 2 / dy_flat);
         std::printf("%2zu  %9.4f | %7.2f     %.4f | %7.2f (%+6.2f%%)   %.4f (%+6.2f%%) | %7.2f (%+7.2f%%)   %.4f (%+6.2f%%) "
-                    "| %+.1e, %+.1e | %lld\n",
+                    "| %+.1e, %+.1e | %lld%s\n",
                     k + 1, speeds[k], x.max_overlap / 2 / dy_flat, x.restitution, r.max_overlap / 2 / dy_flat,
                     100 * rb_dmax, r.restitution, 100 * rb_e, t.max_overlap / 2 / dy_flat, 100 * th_dmax, t.restitution,
-                    100 * th_e, rb.residual[k], th.residual[k], static_cast<long long>(r.steps));
+                    100 * th_e, rb.residual[k], th.residual[k], static_cast<long long>(r.steps),
+                    fitted ? "" : "  (beyond the fitted range)");
         SCOPED_TRACE(std::string(file) + " impact " + std::to_string(k + 1));
         // The Rathbone-type law against the FEM.
-        EXPECT_LE(std::fabs(rb_dmax), kDeltaMaxTolerance);
-        EXPECT_LE(std::fabs(rb_e), kRestitutionTolerance);
+        EXPECT_LE(std::fabs(rb_dmax), fitted ? ref.delta_max_tolerance : ref.delta_max_tolerance_beyond);
+        EXPECT_LE(std::fabs(rb_e), fitted ? ref.restitution_tolerance : ref.restitution_tolerance_beyond);
         // Thornton is the law this one replaces: its linear plastic line is far too soft (README: 66 % low), so
         // its δ_max is far off; Rathbone must be the closer of the two for δ_max and e.
         EXPECT_LT(std::fabs(rb_dmax), std::fabs(th_dmax));
-        EXPECT_LT(std::fabs(rb_e), std::fabs(th_e));
+        if (fitted) EXPECT_LT(std::fabs(rb_e), std::fabs(th_e));
         // The DEM integration itself: energy balance against each law's own curve, and Thornton's closed form.
         EXPECT_LE(std::fabs(rb.residual[k]), kEnergyBalanceTolerance);
         EXPECT_LE(std::fabs(th.residual[k]), kEnergyBalanceTolerance);
@@ -202,11 +257,11 @@ void check_repeated_impacts(const char* file, int first, int last) {
         EXPECT_GT(compared, 100) << "impact " << k + 1 << " should re-load below the previous maximum";
         EXPECT_LE(worst, 1e-4) << "impact " << k + 1;  // linear interpolation between steps only
         // ... and against the FEM re-loading of the same cycle, by shape: the DEM's turning point is where ITS energy
-        // ran out (δ_max within the 0.6 % the table shows, not the FEM's), and the unloading branch is steep (u_m ≈
-        // 0.3–0.7 δ_m), so forces at the same δ would mostly measure that shift. Compared instead: F/F_max at the same
-        // δ/δ_max (each curve by its own maximum; pair: overlap 2δ), within the 2 % re-loading-shape bound of
-        // tests/laws/test_rathbone.cpp (held-out measured ≤ 1.43 %).
+        // ran out (δ_max within the tolerance above, not the FEM's), and the unloading branch is steep (u_m ≈
+        // 0.1–0.7 δ_m), so forces at the same δ would mostly measure that shift. Compared instead: F/F_max at the same
+        // δ/δ_max (each curve by its own maximum; pair: overlap 2δ), within the reference's re-loading-shape bound.
         const FemUnloading& cycle = fem.unloadings[first + k - 1];
+        if (!ref.in_fitted_range(cycle.max_overlap / dy_flat)) continue;
         double worst_fem = 0;
         int compared_fem = 0;
         for (const Point& p : cycle.reloading) {
@@ -217,26 +272,24 @@ void check_repeated_impacts(const char* file, int first, int last) {
             ++compared_fem;
         }
         EXPECT_GE(compared_fem, 5) << "impact " << k + 1;
-        EXPECT_LE(worst_fem, 0.02) << "impact " << k + 1;
+        EXPECT_LE(worst_fem, ref.reloading_shape_tolerance) << "impact " << k + 1;
         std::printf("impact %zu re-loading: %d DEM steps below the previous maximum, max |F - F_unload,prev| = %.1e "
                     "F_max; shape vs FEM re-loading (%d points) max %.2f%% of F_max\n",
                     k + 1, compared, worst, compared_fem, 100 * worst_fem);
     }
 }
 
-}  // namespace
-
-// The FEM-derived reference itself: the held-out paths have four full unloadings near 5, 20, 50, 100 δ_y, and the FEM
-// re-loading gives back the work of the unloading before it (what the re-impact expectation assumes).
-TEST(DemFemReference, HeldOutPathsAndReloadingEnergy) {
-    for (const char* file : kHeldOut) {
-        const FemCase fem = read_fem_case(file);
-        ASSERT_EQ(fem.header.at("role"), "holdout") << file;
-        ASSERT_EQ(fem.unloadings.size(), 4u) << file;
-        const std::array<double, 4> nominal{5, 20, 50, 100};
-        for (size_t k = 0; k < 4; ++k) {
+// The FEM-derived reference itself: the held-out paths have one full unloading per maximum of the header, and the
+// FEM re-loading gives back the work of the unloading before it (what the re-impact expectation assumes).
+void check_fem_reference(const Reference& ref) {
+    for (const char* file : ref.held_out) {
+        const FemCase fem = held_out_case(ref, file);
+        ASSERT_FALSE(::testing::Test::HasFailure());
+        ASSERT_GE(fem.unloadings.size(), 4u) << file;
+        for (size_t k = 0; k < fem.unloadings.size(); ++k) {
             const FemUnloading& u = fem.unloadings[k];
-            EXPECT_NEAR(u.max_overlap / fem.delta_y, nominal[k], 0.06 * nominal[k]) << file;
+            const double nominal = fem.nominal_maxima[k];
+            EXPECT_NEAR(u.max_overlap / fem.delta_y, nominal, kNominalSlack * nominal) << file;
             const double w_load = fem.load_work(u.max_overlap), w_unl = FemCase::unload_work(u);
             EXPECT_GT(w_unl, 0.0);
             EXPECT_LT(w_unl, w_load);
@@ -244,11 +297,11 @@ TEST(DemFemReference, HeldOutPathsAndReloadingEnergy) {
                 const double w_rel = FemCase::reload_work(u);
                 // Both by trapezoid on different (sparser for re-loading) points: 1.5 % covers the quadrature.
                 EXPECT_NEAR(w_rel, w_unl, 0.015 * w_unl) << file << " cycle " << u.cycle;
-                std::printf("%s max %.1f dy: W_load %.4g J, W_unl %.4g J, W_reload %.4g J (%+.2f%%), e_FEM %.4f\n",
-                            file, u.max_overlap / fem.delta_y, w_load, w_unl, w_rel, 100 * (w_rel / w_unl - 1),
-                            std::sqrt(w_unl / w_load));
+                std::printf("%s (%s) max %.1f dy: W_load %.4g J, W_unl %.4g J, W_reload %.4g J (%+.2f%%), e_FEM %.4f\n",
+                            file, ref.label, u.max_overlap / fem.delta_y, w_load, w_unl, w_rel,
+                            100 * (w_rel / w_unl - 1), std::sqrt(w_unl / w_load));
             } else {
-                std::printf("%s max %.1f dy: W_load %.4g J, W_unl %.4g J, e_FEM %.4f\n", file,
+                std::printf("%s (%s) max %.1f dy: W_load %.4g J, W_unl %.4g J, e_FEM %.4f\n", file, ref.label,
                             u.max_overlap / fem.delta_y, w_load, w_unl, std::sqrt(w_unl / w_load));
             }
         }
@@ -256,14 +309,14 @@ TEST(DemFemReference, HeldOutPathsAndReloadingEnergy) {
 }
 
 // The pair law of the library for two identical spheres is the symmetric half problem (quasi-static, no DEM).
-TEST(DemIdenticalSpheres, PairLawIsTheHalfProblem) {
-    for (const char* file : kHeldOut) {
-        const FemCase fem = read_fem_case(file);
+void check_pair_law(const Reference& ref) {
+    for (const char* file : ref.held_out) {
+        const FemCase fem = read_fem_case(ref.folder, file);
         double radius_star = 0;
         ASSERT_EQ(epc_effective_radius(fem.R, fem.R, &radius_star), EPC_OK);
         EXPECT_DOUBLE_EQ(radius_star, fem.R / 2);
-        for (int32_t id : {EPC_LAW_RATHBONE, EPC_LAW_THORNTON}) {
-            auto pair = make_law(id, fem, true), wall = make_law(id, fem, false);
+        for (int32_t id : {EPC_LAW_RATHBONE, EPC_LAW_THORNTON, EPC_LAW_FEM_TABLE}) {
+            auto pair = make_law(id, fem, true, ref.calibration), wall = make_law(id, fem, false, ref.calibration);
             const epc_law_scales sp = law_scales(pair.get(), radius_star), sw = law_scales(wall.get(), fem.R);
             const double e_prime = fem.E / (1 - fem.nu * fem.nu);
             EXPECT_NEAR(sw.effective_modulus, e_prime, 1e-12 * e_prime);
@@ -279,44 +332,36 @@ TEST(DemIdenticalSpheres, PairLawIsTheHalfProblem) {
                 const double fp = update(cp.get(), 2 * p.overlap), fw = update(cw.get(), p.overlap);
                 worst = std::max(worst, std::fabs(fp - fw) / std::max(fw, fem.F_y));
             }
-            EXPECT_LE(worst, 1e-12) << file << " law " << id;
+            EXPECT_LE(worst, 1e-12) << file << " law " << id << " (" << ref.label << ")";
         }
     }
 }
 
-// Two identical spheres colliding twice: the first impact reaches the FEM's 20 δ_y maximum, the second re-loads the
-// deformed contact and reaches its 50 δ_y maximum. (The FEM path went through a 5 δ_y cycle and a partial unloading
-// at 20 δ_y before; its envelope is path-independent to 0.05 % and a partial cycle is retraced, calibration README,
-// so its 20 → 50 δ_y unloadings are those of a first impact to 20 δ_y.)
-TEST(DemRepeatedImpacts, TwoImpacts20Then50DeltaY) {
-    for (const char* file : kHeldOut) check_repeated_impacts(file, 1, 2);
-}
-
-// The whole FEM path as four successive impacts on one contact: 5, 20, 50, 100 δ_y.
-TEST(DemRepeatedImpacts, FourImpactsAlongTheFemPath) {
-    for (const char* file : kHeldOut) check_repeated_impacts(file, 0, 3);
-}
-
 // A sphere on a rigid wall: restitution against impact velocity, fresh contact for every impact.
-TEST(DemWallRestitution, AgainstFemAndThornton) {
-    for (const char* file : kHeldOut) {
-        const FemCase fem = read_fem_case(file);
-        ASSERT_EQ(fem.unloadings.size(), 4u) << file;
+void check_wall_restitution(const Reference& ref) {
+    for (const char* file : ref.held_out) {
+        const FemCase fem = held_out_case(ref, file);
+        ASSERT_FALSE(::testing::Test::HasFailure());
         const double mass = sphere_mass(fem);
-        auto rathbone = make_law(EPC_LAW_RATHBONE, fem, false), thornton = make_law(EPC_LAW_THORNTON, fem, false);
+        auto rathbone = make_law(EPC_LAW_RATHBONE, fem, false, ref.calibration);
+        auto thornton = make_law(EPC_LAW_THORNTON, fem, false, ref.calibration);
         // Yield velocity: ½ m V_y² = ∫_0^{δ_y} Hertz = (2/5) F_y δ_y (FEM header's F_y, δ_y).
         const double v_yield = std::sqrt(0.8 * fem.F_y * fem.delta_y / mass);
 
         // (1) At the FEM maxima.
-        std::vector<double> fem_speeds, fem_e;
-        std::printf("\n%s, sphere on a rigid wall (R = %g m, m = %.4g kg, V_y = %.4g m/s)\n", file, fem.R, mass, v_yield);
+        std::vector<double> fem_speeds, fem_e;  // those within the fitted range
+        std::printf("\n%s (%s), sphere on a rigid wall (R = %g m, m = %.4g kg, V_y = %.4g m/s)\n", file, ref.label,
+                    fem.R, mass, v_yield);
         std::printf("v[m/s]   v/V_y  | FEM dmax/dy  e     | rathbone dmax/dy (err)   e (err)        | thornton dmax/dy "
                     "(err)     e (err)        | energy residual rb, th\n");
-        for (int k = 0; k < 4; ++k) {
+        for (int k = 0; k < static_cast<int>(fem.unloadings.size()); ++k) {
             const Expected x = fem_expectations(fem, k, k, 1.0)[0];
             const double v = std::sqrt(2 * x.kinetic_in / mass);
-            fem_speeds.push_back(v);
-            fem_e.push_back(x.restitution);
+            const bool fitted = ref.in_fitted_range(x.max_overlap / fem.delta_y);
+            if (fitted) {
+                fem_speeds.push_back(v);
+                fem_e.push_back(x.restitution);
+            }
             const ImpactRun rb = run_sequence(rathbone.get(), fem, false, {v});
             const ImpactRun th = run_sequence(thornton.get(), fem, false, {v});
             ASSERT_FALSE(::testing::Test::HasFatalFailure());
@@ -324,15 +369,16 @@ TEST(DemWallRestitution, AgainstFemAndThornton) {
             const double rb_dmax = relative_error(r.max_overlap, x.max_overlap), rb_e = relative_error(r.restitution, x.restitution);
             const double th_dmax = relative_error(t.max_overlap, x.max_overlap), th_e = relative_error(t.restitution, x.restitution);
             std::printf("%7.4f %7.2f | %7.2f     %.4f | %7.2f (%+6.2f%%)   %.4f (%+6.2f%%) | %7.2f (%+7.2f%%)   %.4f (%+6.2f%%) "
-                        "| %+.1e, %+.1e\n",
+                        "| %+.1e, %+.1e%s\n",
                         v, v / v_yield, x.max_overlap / fem.delta_y, x.restitution, r.max_overlap / fem.delta_y,
                         100 * rb_dmax, r.restitution, 100 * rb_e, t.max_overlap / fem.delta_y, 100 * th_dmax,
-                        t.restitution, 100 * th_e, rb.residual[0], th.residual[0]);
+                        t.restitution, 100 * th_e, rb.residual[0], th.residual[0],
+                        fitted ? "" : "  (beyond the fitted range)");
             SCOPED_TRACE(std::string(file) + " FEM maximum " + std::to_string(k));
-            EXPECT_LE(std::fabs(rb_dmax), kDeltaMaxTolerance);
-            EXPECT_LE(std::fabs(rb_e), kRestitutionTolerance);
+            EXPECT_LE(std::fabs(rb_dmax), fitted ? ref.delta_max_tolerance : ref.delta_max_tolerance_beyond);
+            EXPECT_LE(std::fabs(rb_e), fitted ? ref.restitution_tolerance : ref.restitution_tolerance_beyond);
             EXPECT_LT(std::fabs(rb_dmax), std::fabs(th_dmax));
-            EXPECT_LT(std::fabs(rb_e), std::fabs(th_e));
+            if (fitted) EXPECT_LT(std::fabs(rb_e), std::fabs(th_e));
             EXPECT_LE(std::fabs(rb.residual[0]), kEnergyBalanceTolerance);
             EXPECT_LE(std::fabs(th.residual[0]), kEnergyBalanceTolerance);
             const Expected closed = thornton_of(thornton.get(), fem.R).impacts({x.kinetic_in})[0];
@@ -340,7 +386,7 @@ TEST(DemWallRestitution, AgainstFemAndThornton) {
             EXPECT_NEAR(t.restitution, closed.restitution, 1e-4);
         }
 
-        // (2) A sweep from just below V_y to the velocity of the FEM's 100 δ_y maximum (log-spaced).
+        // (2) A sweep from just below V_y to the velocity of the last FEM maximum within the fitted range (log-spaced).
         std::vector<double> sweep{0.9 * v_yield};
         const int n = 12;
         for (int k = 0; k <= n; ++k) sweep.push_back(v_yield * std::pow(fem_speeds.back() / v_yield, double(k) / n));
@@ -356,7 +402,7 @@ TEST(DemWallRestitution, AgainstFemAndThornton) {
             EXPECT_LE(std::fabs(rb.residual[0]), kEnergyBalanceTolerance);
             EXPECT_LE(std::fabs(th.residual[0]), kEnergyBalanceTolerance);
             std::string bracket = "-";
-            if (v < v_yield) {  // elastic (Hertz) impact: nothing is dissipated
+            if (v < v_yield) {  // elastic impact: nothing is dissipated
                 EXPECT_NEAR(erb, 1.0, 1e-5);
                 EXPECT_NEAR(eth, 1.0, 1e-5);
             } else if (k > 1) {  // the more plastic work, the lower e (strictly, past yield)
@@ -364,11 +410,12 @@ TEST(DemWallRestitution, AgainstFemAndThornton) {
                 EXPECT_LT(eth, previous_th);
             }
             // Between two FEM velocities the FEM e lies between their FEM e (e falls monotonically with v, as the
-            // four FEM points show); the law must stay in that bracket widened by the tolerance.
+            // FEM points show); the law must stay in that bracket widened by the tolerance.
             for (size_t j = 1; j < fem_speeds.size(); ++j)
                 if (v >= fem_speeds[j - 1] && v <= fem_speeds[j]) {
-                    EXPECT_LE(erb, fem_e[j - 1] * (1 + kRestitutionTolerance));
-                    EXPECT_GE(erb, fem_e[j] * (1 - kRestitutionTolerance));
+                    EXPECT_LT(fem_e[j], fem_e[j - 1]) << "the FEM's e falls with the impact velocity";
+                    EXPECT_LE(erb, fem_e[j - 1] * (1 + ref.restitution_tolerance));
+                    EXPECT_GE(erb, fem_e[j] * (1 - ref.restitution_tolerance));
                     char text[64];
                     std::snprintf(text, sizeof text, "[%.4f, %.4f]", fem_e[j], fem_e[j - 1]);
                     bracket = text;
@@ -384,22 +431,22 @@ TEST(DemWallRestitution, AgainstFemAndThornton) {
 
 // `epcontact restitution --law rathbone` (the CLI; library integrator epc_normal_impact, its own dt) agrees with this
 // file's DEM, on the wall and for two identical spheres (--second-body sphere), at the FEM's 20 δ_y velocity.
-TEST(DemWallRestitution, CliAgreesWithThisIntegration) {
+void check_cli(const Reference& ref, const char* file) {
     if (std::string(EPC_CLI_PATH).empty()) GTEST_SKIP() << "built without the CLI (EPC_BUILD_CLI=OFF)";
-    const FemCase fem = read_fem_case("r200_nu30.csv");
-    ASSERT_EQ(fem.unloadings.size(), 4u);
+    const FemCase fem = held_out_case(ref, file);
+    ASSERT_FALSE(::testing::Test::HasFailure());
     const double mass = sphere_mass(fem);
     for (bool pair : {false, true}) {
         const Expected x = fem_expectations(fem, 1, 1, pair ? 2.0 : 1.0)[0];
         const double v = std::sqrt(2 * x.kinetic_in / (pair ? mass / 2 : mass));
-        auto law = make_law(EPC_LAW_RATHBONE, fem, pair);
+        auto law = make_law(EPC_LAW_RATHBONE, fem, pair, ref.calibration);
         const ImpactRun run = run_sequence(law.get(), fem, pair, {v});
         ASSERT_FALSE(::testing::Test::HasFatalFailure());
         char command[1024];
         std::snprintf(command, sizeof command,
                       "'%s' restitution --law rathbone --youngs-modulus %.17g --poisson-ratio %.17g --yield-stress %.17g "
-                      "--radius %.17g --density %.17g --velocities %.17g --parameter calibration=1%s",
-                      EPC_CLI_PATH, fem.E, fem.nu, fem.sigma_y, fem.R, kDensity, v,
+                      "--radius %.17g --density %.17g --velocities %.17g --parameter calibration=%g%s",
+                      EPC_CLI_PATH, fem.E, fem.nu, fem.sigma_y, fem.R, kDensity, v, ref.calibration,
                       pair ? " --second-body sphere" : "");
         FILE* out = popen(command, "r");
         ASSERT_NE(out, nullptr) << command;
@@ -411,10 +458,10 @@ TEST(DemWallRestitution, CliAgreesWithThisIntegration) {
         double cv = 0, ce = 0, cdmax = 0, cfmax = 0, ctime = 0;
         ASSERT_EQ(std::sscanf(line[1], "%lf,%lf,%lf,%lf,%lf", &cv, &ce, &cdmax, &cfmax, &ctime), 5) << line[1];
         const ImpactRecord& r = run.impacts[0];
-        std::printf("%s: CLI e = %.6f, dmax = %.6g m, Fmax = %.6g N, t_c = %.4g s; this DEM e = %.6f, dmax = %.6g m, "
-                    "Fmax = %.6g N, t_c = %.4g s\n",
-                    pair ? "pair" : "wall", ce, cdmax, cfmax, ctime, r.restitution, r.max_overlap, r.max_force,
-                    r.contact_time);
+        std::printf("%s %s (%s): CLI e = %.6f, dmax = %.6g m, Fmax = %.6g N, t_c = %.4g s; this DEM e = %.6f, "
+                    "dmax = %.6g m, Fmax = %.6g N, t_c = %.4g s\n",
+                    file, pair ? "pair" : "wall", ref.label, ce, cdmax, cfmax, ctime, r.restitution, r.max_overlap,
+                    r.max_force, r.contact_time);
         // Two velocity-Verlet integrations with different dt (t_H/2000 vs t_H/4000): O(dt²) apart.
         EXPECT_NEAR(ce, r.restitution, 1e-4);
         EXPECT_NEAR(cdmax, r.max_overlap, 1e-4 * r.max_overlap);
@@ -422,3 +469,46 @@ TEST(DemWallRestitution, CliAgreesWithThisIntegration) {
         EXPECT_NEAR(ctime, r.contact_time, 2e-3 * r.contact_time);  // step-quantised contact time
     }
 }
+
+}  // namespace
+
+// ---- fem_hemisphere (held out: r60_nu22, r150_nu35) against calibration 0 ----------------------------------------
+TEST(DemFemReference, HemisphereHeldOutPathsAndReloadingEnergy) { check_fem_reference(kHemisphere); }
+
+TEST(DemIdenticalSpheres, HemispherePairLawIsTheHalfProblem) { check_pair_law(kHemisphere); }
+
+// Two identical spheres colliding twice: the first impact reaches the FEM's 20 δ_y maximum, the second re-loads the
+// deformed contact and reaches its 50 δ_y maximum. (The FEM path went through a 5 δ_y cycle and a partial unloading
+// at 20 δ_y before; its envelope is path-independent and a partial cycle is retraced, calibration README, so its
+// 20 → 50 δ_y unloadings are those of a first impact to 20 δ_y.)
+TEST(DemRepeatedImpacts, HemisphereTwoImpacts20Then50DeltaY) {
+    for (const char* file : kHemisphere.held_out) check_repeated_impacts(kHemisphere, file, 1, 2);
+}
+
+// The whole FEM path as successive impacts on one contact: 5, 20, 50, 69.5 δ_y (r60_nu22) and 5, 20, 50, 100, 150,
+// 422 δ_y (r150_nu35; the last beyond the fitted range).
+TEST(DemRepeatedImpacts, HemisphereWholeFemPath) {
+    for (const char* file : kHemisphere.held_out) check_repeated_impacts(kHemisphere, file, 0, -1);
+}
+
+TEST(DemWallRestitution, HemisphereAgainstFemAndThornton) { check_wall_restitution(kHemisphere); }
+
+TEST(DemWallRestitution, HemisphereCliAgreesWithThisIntegration) { check_cli(kHemisphere, "r60_nu22.csv"); }
+
+// ---- fem_data (held out: r200_nu30, r300_nu25) against calibration 1, the constants fitted to it ------------------
+TEST(DemFemReference, HeldOutPathsAndReloadingEnergy) { check_fem_reference(kFemData); }
+
+TEST(DemIdenticalSpheres, PairLawIsTheHalfProblem) { check_pair_law(kFemData); }
+
+TEST(DemRepeatedImpacts, TwoImpacts20Then50DeltaY) {
+    for (const char* file : kFemData.held_out) check_repeated_impacts(kFemData, file, 1, 2);
+}
+
+// The whole FEM path as four successive impacts on one contact: 5, 20, 50, 100 δ_y.
+TEST(DemRepeatedImpacts, FourImpactsAlongTheFemPath) {
+    for (const char* file : kFemData.held_out) check_repeated_impacts(kFemData, file, 0, 3);
+}
+
+TEST(DemWallRestitution, AgainstFemAndThornton) { check_wall_restitution(kFemData); }
+
+TEST(DemWallRestitution, CliAgreesWithThisIntegration) { check_cli(kFemData, "r200_nu30.csv"); }
