@@ -14,6 +14,7 @@ add_executable(epc_law_tests
   test_rathbone.cpp
   test_rathbone_hemisphere.cpp
   test_fem_table.cpp
+  test_beyond_grid.cpp
   test_parameters.cpp
   test_time_step.cpp
 )
