@@ -333,6 +333,10 @@ int main(int argc, char** argv) {
     printf("  max punch force %.5e N\n", max_punch_force);
     printf("  final displacement %.5e m, final punch force %.5e N\n", z_start - z_punch, punch_force);
     printf("  largest overlap / R*: sphere pairs %6.4f, walls %6.4f\n", max_pair_overlap, max_wall_overlap);
+    /* As the FEM's sphere on a rigid flat (see die_compaction.f90): a pair of one material has delta_y/R* 4 times the
+       flat's, so at the same delta/delta_y the FEM sphere's delta/R is the pair's delta/R* over 4. */
+    printf("  as the FEM's sphere on a flat, delta/R: sphere pairs %6.4f, walls %6.4f\n", 0.25 * max_pair_overlap,
+           max_wall_overlap);
     printf("  curve written to %s\n", output_path);
     epc_law_destroy(&pair_law);
     epc_law_destroy(&wall_law);

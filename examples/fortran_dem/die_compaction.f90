@@ -110,6 +110,11 @@ program die_compaction
         punch_force, " N"
     write (*, '(a, f6.4, a, f6.4)') "  largest overlap / R*: sphere pairs ", max_pair_overlap, ", walls ", &
         max_wall_overlap
+    ! The FEM reference is one sphere on a rigid flat. A pair of spheres of one material has E* = E/(2(1 - nu^2)), half
+    ! the flat's, so delta_y/R* is 4 times the flat's (delta_y = R* (pi p_y / (2 E*))^2): at the same delta/delta_y the
+    ! FEM sphere's delta/R is the pair's delta/R* over 4. A wall contact is the FEM problem itself.
+    write (*, '(a, f6.4, a, f6.4)') "  as the FEM's sphere on a flat, delta/R: sphere pairs ", 0.25_dp * max_pair_overlap, &
+        ", walls ", max_wall_overlap
     write (*, '(a, a)') "  curve written to ", trim(output_path)
     call pair_law%destroy()
     call wall_law%destroy()
