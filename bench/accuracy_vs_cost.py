@@ -42,7 +42,9 @@ def parse_args(argv):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--build", default=os.path.join(REPO, "build"), help="CMake build directory (default: build)")
     p.add_argument("--out", default=os.path.join(HERE, "results"), help="output directory (default: bench/results)")
-    p.add_argument("--fem-dir", default=os.path.join(REPO, "core", "calibration", "fem_data"))
+    p.add_argument("--fem-dir", default=os.path.join(REPO, "core", "calibration", "fem_hemisphere"),
+                   help="FEM reference CSVs (default: core/calibration/fem_hemisphere, the whole-hemisphere finite-"
+                        "strain FEM; core/calibration/fem_data is the truncated-region small-strain one)")
     p.add_argument("--library", help="libepcontact.so.1 to load (default: found in --build)")
     p.add_argument("--laws-json", help="existing epc_bench_laws JSON output: do not run it")
     p.add_argument("--effects-json", help="existing epc_bench_effects JSON output: do not run it")
@@ -138,6 +140,21 @@ def law_accuracy(library, law_id, name, cases):
     holdout = [c.name for c in cases if c.role == "holdout" and c.name in studies]
     pick = holdout[0] if holdout else next(iter(studies), None)
     result["time_step"] = studies.get(pick) if cases else None
+    # The held-out cases cut at the fitted range (the largest maximum of a fit case): where a held-out case runs
+    # further than any fit case, its last cycle is an extrapolation in delta/delta_y, reported apart.
+    limit = fem_cases.fitted_range(cases)
+    result["in_range"] = {"cases": [], "restitution": {}, "limit": limit}
+    for case in cases:
+        if case.role != "holdout" or limit is None:
+            continue
+        part = case.truncated(limit)
+        try:
+            law = library.law(law_id, part.E, part.nu, part.sigma_y)
+            result["in_range"]["cases"].append(force_errors.force_errors(law, part))
+            result["in_range"]["restitution"][part.name] = restitution.law_against_events(
+                law, part, restitution.fem_events(part))
+        except (RuntimeError, ValueError) as e:
+            result["in_range"]["cases"].append({"case": part.name, "error": str(e)})
     return result, curves
 
 

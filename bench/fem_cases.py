@@ -1,10 +1,17 @@
-"""FEM reference curves: the CSV files of core/calibration/fem_data (sphere on a rigid flat).
+"""FEM reference curves: the CSV files of core/calibration/fem_hemisphere (the default: whole hemisphere, finite
+strain, overlap = approach of the centre) or core/calibration/fem_data (truncated region, small strain,
+compliance-corrected overlap); both are a sphere on a rigid flat and share one format.
 
 A file has `# key: value` header lines (E, nu, sigma_y, R, delta_y, F_y, ... in SI units; the names may carry a unit
 suffix such as E_Pa or R_m) and the columns overlap_m, force_N, phase (loading, unloading, reloading; more columns
-are ignored). Rows are in the order the FEM applied them, so the file is one overlap history.
+are ignored). Rows are in the order the FEM applied them, so the file is one overlap history. The header's `role`
+says what a case is for: `fit` (a fitted law has seen it), `holdout` (no fit has), `check` (mesh, increment and
+contact-stiffness variants of a grid material); its `kind` what was run: `cyclic`, `mono`, `conv` (a refinement run)
+or `elastic` (a purely elastic material, the FEM's own check against Hertz: no reference for an elastic-plastic law,
+so load_cases leaves it out).
 """
 import ast
+import copy
 import csv
 import glob
 import math
@@ -63,6 +70,7 @@ class FemCase:
         self.phase = [r[2] for r in rows]
         self.name = str(self.meta.get("tag", os.path.splitext(os.path.basename(path))[0]))
         self.role = str(self.meta.get("role", ""))
+        self.kind = str(self.meta.get("kind", ""))
         for quantity, names in ALIASES.items():
             setattr(self, quantity, next((float(self.meta[n]) for n in names if n in self.meta), None))
         for quantity in ("E", "nu", "sigma_y", "R"):
@@ -89,20 +97,45 @@ class FemCase:
             return start - 1
         return start
 
+    def truncated(self, max_ratio):
+        """The same case up to the first row whose overlap exceeds max_ratio * delta_y (the path before that row is
+        unchanged, so errors on it are errors on the first part of the full history); None if it never gets there."""
+        beyond = np.nonzero(self.overlap > max_ratio * self.delta_y * (1 + 1e-9))[0]
+        if len(beyond) == 0:
+            return self
+        stop = int(beyond[0])
+        part = copy.copy(self)
+        part.overlap, part.force, part.phase = self.overlap[:stop], self.force[:stop], self.phase[:stop]
+        return part
+
     def mass(self, default_density=7850.0):
         density = self.density if self.density else default_density
         return density * 4.0 / 3.0 * math.pi * self.R ** 3
 
 
 def load_cases(folder):
-    """(cases, problems): every readable CSV of the folder, and a message per file that could not be read."""
+    """(cases, problems): every readable CSV of the folder but the elastic-material checks, and a message per file
+    that could not be read or is left out."""
     cases, problems = [], []
     for path in sorted(glob.glob(os.path.join(folder, "*.csv"))):
         try:
-            cases.append(FemCase(path))
+            case = FemCase(path)
         except (OSError, ValueError, KeyError) as e:
             problems.append(f"{os.path.basename(path)}: {e}")
+            continue
+        if case.kind == "elastic":
+            problems.append(f"{os.path.basename(path)}: left out (kind elastic: a purely elastic material, the FEM's "
+                            "check against Hertz)")
+            continue
+        cases.append(case)
     return cases, problems
+
+
+def fitted_range(cases):
+    """The largest delta_max/delta_y of a fit case (None without fit cases): beyond it a held-out case is an
+    extrapolation of every fitted law in delta/delta_y."""
+    fit = [c.overlap.max() / c.delta_y for c in cases if c.role == "fit"]
+    return max(fit) if fit else None
 
 
 def residual_overlap(overlap, force, reference_force):

@@ -2,7 +2,7 @@
 
 The law (a fresh contact of radius R on a rigid flat) goes through every FEM row in order, so it sees the same
 loading, unloading, re-loading and separation as the FEM did, and carries its own state along. Errors, per phase:
-  loading    |F_law - F_FEM| / F_FEM on virgin-loading rows with delta/delta_y in [lo, hi] (default [1, 100]);
+  loading    |F_law - F_FEM| / F_FEM on virgin-loading rows with delta/delta_y in [lo, hi] (default: from 1 to the case's largest overlap);
   unloading  |F_law - F_FEM| / F_peak, F_peak the FEM force where that unloading started (the force itself goes to
              zero, so a pointwise relative error would be meaningless near the residual overlap);
   reloading  |F_law - F_FEM| / F_peak of the unloading before it;
@@ -33,7 +33,7 @@ def law_residual(contact, state, start_overlap, reference_force):
     return residual_overlap(sweep, forces, reference_force)
 
 
-def force_errors(law, case, lo=1.0, hi=100.0):
+def force_errors(law, case, lo=1.0, hi=None):
     contact = law.contact(case.R)
     segments = case.segments()
     unloading_starts = {case.peak_row(start) for phase, start, _ in segments if phase == "unloading"}
@@ -52,7 +52,7 @@ def force_errors(law, case, lo=1.0, hi=100.0):
         rows = slice(start, stop)
         fem, ours = case.force[rows], law_force[rows]
         if phase == "loading":
-            keep = (x[rows] >= lo) & (x[rows] <= hi) & (fem > 0)
+            keep = (x[rows] >= lo) & (x[rows] <= (hi if hi is not None else np.inf)) & (fem > 0)
             errors["loading"] += list(np.abs(ours[keep] - fem[keep]) / fem[keep])
         elif phase == "unloading":
             top = case.peak_row(start)

@@ -11,20 +11,28 @@ def _pct(x):
     return "—" if x is None else f"{100 * x:.1f} %"
 
 
-def summary(laws, agg, rows, context, holdout, tolerance_text, size, state_bytes):
+def _shape(a):
+    return max(x for x in (a["unloading_max"], a["reloading_max"], 0.0) if x is not None)
+
+
+def summary(laws, agg, rows, context, holdout, tolerance_text, size, state_bytes, in_range=None):
+    """in_range: (limit, aggregates of the held-out paths cut at limit δ_y) when a held-out case runs beyond the
+    fitted range: one more column, the unloading / re-loading error within it."""
     machine = (f"{context.get('num_cpus', '?')} CPUs at {context.get('mhz_per_cpu', '?')} MHz, load average "
                f"{', '.join(f'{x:.1f}' for x in context.get('load_avg', []))}, {context.get('date', '?')}")
     lines = [f"Latest run: {machine}; batched path, {size:,} contacts, CPU-time medians; errors on the held-out "
              f"FEM cases ({', '.join(holdout)}). Full report: `bench/results/accuracy_vs_cost.md`.", "",
              "| law | ns/contact | × Hertz | state bytes | loading max | unloading / re-loading max | residual overlap "
-             "| restitution \\|Δe\\| |", "|---|---|---|---|---|---|---|---|"]
+             "| restitution \\|Δe\\| |" + (f" unloading / re-loading max, δ ≤ {in_range[0]:.0f} δ_y |" if in_range else ""),
+             "|---|---|---|---|---|---|---|---|" + ("---|" if in_range else "")]
     for law in sorted(laws, key=lambda l: rows[(l, "batch")]["ns"] if (l, "batch") in rows else float("inf")):
         r, a = rows.get((law, "batch")), agg[law]
         cost = f"{r['ns']:.1f} | {r['ratio'][0]:.2f}" if r and not r["error"] else "— | —"
-        shape = max(x for x in (a["unloading_max"], a["reloading_max"], 0.0) if x is not None)
+        shape = _shape(a)
         lines.append(f"| `{law}` | {cost} | {state_bytes.get(law, '—')} | {_pct(a['loading_max'])} | {_pct(shape)} | "
                      f"{_pct(a['residual_max'])} | "
-                     f"{'—' if a['restitution'] is None else format(a['restitution'], '.3f')} |")
+                     f"{'—' if a['restitution'] is None else format(a['restitution'], '.3f')} |" +
+                     (f" {_pct(_shape(in_range[1][law]))} |" if in_range else ""))
     return "\n".join(lines + ["", tolerance_text])
 
 

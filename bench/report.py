@@ -153,7 +153,7 @@ def markdown(laws, accuracy, cases, problems, laws_cost, effects_cost, settings,
                             for c in cases) + ". Laws are created with EPC_BODY_RIGID_FLAT, R* = R, the case's E, ν, "
                   "σ_y and the law's default parameters.", ""]
     for p in problems:
-        lines.append(f"- unreadable FEM file: {p}")
+        lines.append(f"- FEM file not used: {p}")
     if problems:
         lines.append("")
 
@@ -190,13 +190,15 @@ def markdown(laws, accuracy, cases, problems, laws_cost, effects_cost, settings,
             lines.append(f"| {law} | {path} | {c} | {acc} |")
     lines += ["", f"Errors: worst of the held-out FEM cases ({', '.join(holdout)}: no fit has used them), except "
               f"the last column, the worst loading error over the whole calibration grid ({len(grid(cases))} cases, "
-              "which the fitted laws rathbone and fem_table have seen). Loading: |ΔF|/F_FEM on virgin loading, δ/δ_y in [1, 100] (or the "
-              "case's range). Unloading and re-loading: |ΔF| / F at the start of the unloading. Residual overlap: "
+              "which the fitted laws rathbone and fem_table have seen). Loading: |ΔF|/F_FEM on virgin loading, δ/δ_y from 1 "
+              "to the case's largest overlap. Unloading and re-loading: |ΔF| / F at the start of the unloading. Residual overlap: "
               "|Δδ_r|/δ_r,FEM after each full unloading. Restitution: |e − e_FEM| of epc_normal_impact (default dt) "
               "at the impact velocity whose kinetic energy is the FEM loading work. Bandwidth bound: time of a "
               "STREAM-like pass moving exactly the bytes of the kernel ÷ the kernel's time (100 % = memory-bound).",
               ""]
     lines += [tolerance_paragraph(laws, agg, rows, have_fem), ""]
+    if have_fem:
+        lines += _in_range_table(laws, accuracy, cases)
 
     if measurements:
         lines += _size_table(measurements, laws)
@@ -343,6 +345,34 @@ def _zero_cost_checks(by_label):
     if a is not None and b is not None:
         out.append(f"- Constant-torque rolling keeps no state: thornton+tangential {a} bytes, + rolling_constant {b}.")
     return out
+
+
+def in_range_limit(accuracy, laws, cases):
+    """The fitted range (largest δ_max/δ_y of a fit case) when some held-out case goes beyond it by more than the
+    10 % that the FEM maxima of one nominal level differ by (the last increment lands where it lands), else None."""
+    limit = next((accuracy[l].get("in_range", {}).get("limit") for l in laws), None)
+    longest = max((c.overlap.max() / c.delta_y for c in cases if c.role == "holdout"), default=0.0)
+    return limit if limit and longest > 1.1 * limit else None
+
+
+def _in_range_table(laws, accuracy, cases):
+    """The held-out errors again, with each held-out path cut where it leaves the fitted range."""
+    limit = in_range_limit(accuracy, laws, cases)
+    if limit is None:
+        return []
+    beyond = ", ".join(f"{c.name} to {c.overlap.max() / c.delta_y:.0f} δ_y" for c in cases
+                       if c.role == "holdout" and c.overlap.max() > limit * c.delta_y)
+    out = [f"## Held-out cases within the fitted range (δ ≤ {limit:.0f} δ_y)", "",
+           f"The largest maximum of a fit case is {limit:.0f} δ_y; {beyond} run further, so their last cycle is an "
+           "extrapolation of every fitted law. The same measures on the held-out paths cut at the first row beyond "
+           f"{limit:.0f} δ_y (loading up to there, the unloadings and restitution events before it):", "",
+           "| law | loading max / RMS | unloading max | re-loading max | residual overlap | restitution |",
+           "|---|---|---|---|---|---|"]
+    for law in laws:
+        a = aggregate(accuracy[law]["in_range"])
+        out.append(f"| {law} | {pct(a['loading_max'])} / {pct(a['loading_rms'])} | {pct(a['unloading_max'])} | "
+                   f"{pct(a['reloading_max'])} | {pct(a['residual_max'])} | {num(a['restitution'], '{:.3f}')} |")
+    return out + [""]
 
 
 def _case_table(laws, accuracy, cases):
@@ -523,6 +553,8 @@ def write(out_dir, laws, accuracy, cases, problems, laws_cost, effects_cost, set
     if rows and cases:
         state_bytes = {law: int(m.counters.get("state_bytes", 0)) for (kind, law, n), m in measurements.items()
                        if kind == "batch" and n == size and m.counters}
+        limit = in_range_limit(accuracy, laws, cases)
+        in_range = (limit, {law: aggregate(accuracy[law]["in_range"]) for law in laws}) if limit else None
         readme_text = readme_summary.summary(laws, agg, rows, laws_cost[1], held_out(cases),
-                                             tolerance_paragraph(laws, agg, rows, True), size, state_bytes)
+                                             tolerance_paragraph(laws, agg, rows, True), size, state_bytes, in_range)
     return md_path, agg, rows, readme_text

@@ -3,7 +3,8 @@
 #                                          every law of the catalogue (every effect variant) with sane counters
 #   bench.report_tools                     the report's FEM reader, residual overlap, restitution energies and ratio
 #                                          statistics against closed forms, through the compiled laws
-#   bench.report_end_to_end                accuracy_vs_cost.py on the smoke JSON and the FEM data present (or none)
+#   bench.report_end_to_end                accuracy_vs_cost.py on the smoke JSON and the FEM data present (both
+#                                          references: fem_hemisphere, the default, and fem_data; or none)
 if(NOT TARGET epc_bench_laws OR NOT TARGET epc_bench_effects)
   message(STATUS "tests/bench: the benchmark binaries are not built (add bench/ before tests/, EPC_BUILD_BENCH): skipped")
   return()
@@ -19,7 +20,8 @@ set(_json_laws ${CMAKE_CURRENT_BINARY_DIR}/smoke_laws.json)
 set(_json_effects ${CMAKE_CURRENT_BINARY_DIR}/smoke_effects.json)
 set(_env "EPCONTACT_LIBRARY=$<TARGET_SONAME_FILE:epcontact>" "EPC_BENCH_SOURCES=${_bench_sources}"
          "EPC_BENCH_LAWS_JSON=${_json_laws}" "EPC_BENCH_EFFECTS_JSON=${_json_effects}"
-         "EPC_FEM_DATA=${_bench_sources}/../core/calibration/fem_data")
+         "EPC_FEM_DATA=${_bench_sources}/../core/calibration/fem_hemisphere"
+         "EPC_FEM_DATA_OLD=${_bench_sources}/../core/calibration/fem_data")
 
 add_test(NAME bench.laws_smoke
   COMMAND ${EPC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_json.py laws $<TARGET_FILE:epc_bench_laws> ${_json_laws})

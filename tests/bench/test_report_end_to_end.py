@@ -21,8 +21,12 @@ def run(tmp_path, fem_dir, readme=None):
     return (out / "accuracy_vs_cost.md").read_text()
 
 
-def test_report_names_every_law_and_path(tmp_path):
-    fem_dir = os.environ["EPC_FEM_DATA"]
+import pytest
+
+
+@pytest.mark.parametrize("fem_dir", [os.environ["EPC_FEM_DATA"], os.environ["EPC_FEM_DATA_OLD"]],
+                         ids=["fem_hemisphere", "fem_data"])
+def test_report_names_every_law_and_path(tmp_path, fem_dir):
     text = run(tmp_path, fem_dir)
     for _, law, _ in epc_ctypes.Library(LIBRARY).catalogue():
         assert f"| {law} | batch |" in text and f"| {law} | handle |" in text
@@ -32,6 +36,15 @@ def test_report_names_every_law_and_path(tmp_path):
     assert "Divider floor" in text and "| rathbone | 2 + 1 |" in text and "| hertz | 1 + 0 |" in text
     has_csv = os.path.isdir(fem_dir) and any(n.endswith(".csv") for n in os.listdir(fem_dir))
     assert ("no FEM data" in text) != has_csv
+    if has_csv:  # the held-out cases are named, and the main table is judged on them
+        import fem_cases
+        held_out = [c.name for c in fem_cases.load_cases(fem_dir)[0] if c.role == "holdout"]
+        assert held_out and f"Errors: worst of the held-out FEM cases ({', '.join(held_out)}" in text
+
+
+def test_default_reference_is_the_whole_hemisphere_fem():
+    args = accuracy_vs_cost.parse_args([])
+    assert os.path.normpath(args.fem_dir).endswith(os.path.join("core", "calibration", "fem_hemisphere"))
 
 
 def test_report_without_fem_data_says_so(tmp_path):
@@ -40,6 +53,17 @@ def test_report_without_fem_data_says_so(tmp_path):
     text = run(tmp_path, empty)
     assert "**no FEM data**" in text
     assert "cannot be answered: no FEM data" in text
+
+
+def test_held_out_cases_beyond_the_fitted_range_get_their_own_table(tmp_path):
+    import fem_cases
+    cases = fem_cases.load_cases(os.environ["EPC_FEM_DATA"])[0]
+    limit = fem_cases.fitted_range(cases)
+    longest = max(c.overlap.max() / c.delta_y for c in cases if c.role == "holdout")
+    text = run(tmp_path, os.environ["EPC_FEM_DATA"])
+    assert (f"## Held-out cases within the fitted range (δ ≤ {limit:.0f} δ_y)" in text) == (longest > 1.1 * limit)
+    old = run(tmp_path, os.environ["EPC_FEM_DATA_OLD"])
+    assert "within the fitted range" not in old  # fem_data: its held-out cases stop at the grid's 100 δ_y (104 vs 102)
 
 
 def test_readme_table_is_rewritten_between_its_markers_only(tmp_path):

@@ -75,6 +75,26 @@ def test_reader_rejects_a_file_without_material(tmp_path):
     assert cases == [] and len(problems) == 1 and "E" in problems[0]
 
 
+def test_elastic_material_checks_are_left_out_and_said_so(tmp_path):
+    write_case(tmp_path)
+    text = (tmp_path / "synthetic.csv").read_text().replace("# role: holdout\n", "# role: check\n# kind: elastic\n")
+    (tmp_path / "elastic_check.csv").write_text(text.replace("# tag: synthetic", "# tag: elastic_check"))
+    cases, problems = fem_cases.load_cases(str(tmp_path))
+    assert [c.name for c in cases] == ["synthetic"]
+    assert len(problems) == 1 and "elastic_check.csv" in problems[0] and "kind elastic" in problems[0]
+
+
+def test_truncated_case_stops_before_the_first_row_beyond_the_limit(tmp_path):
+    case = write_case(tmp_path)
+    part = case.truncated(30.0)  # the path loads to 20, unloads, re-loads, loads on to 50: cut on the way to 50
+    x = part.overlap / case.delta_y
+    assert x.max() <= 30.0 and case.overlap[len(part.overlap)] / case.delta_y > 30.0
+    assert np.array_equal(part.overlap, case.overlap[:len(part.overlap)]) and len(part.phase) == len(part.overlap)
+    assert [s[0] for s in part.segments()] == ["loading", "unloading", "reloading", "loading"]
+    assert case.truncated(1e6) is case
+    assert fem_cases.fitted_range([case]) is None  # its role is holdout: no fit case, no fitted range
+
+
 def test_residual_overlap_is_exact_on_a_hertzian_tail():
     d_r = 3e-7
     d = np.linspace(1e-6, 0, 101)
