@@ -7,6 +7,9 @@ the FEM reference curves, and writes accuracy_vs_cost.md, accuracy_vs_cost.png, 
   /usr/bin/python3 bench/accuracy_vs_cost.py --build build --laws-json L.json --effects-json E.json   # reuse runs
   /usr/bin/python3 bench/accuracy_vs_cost.py --build build --no-bench # accuracy only
 
+A full run also runs the DEM validation tests (build/tests/dem/epc_dem_tests, if built) and rewrites the README's
+DEM figures from them (--no-dem: not).
+
 The laws are always the compiled ones (libepcontact.so.1 through ctypes, epc_ctypes.py). Method: bench/README.md.
 """
 import argparse
@@ -21,6 +24,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
 import cost  # noqa: E402
+import dem_summary  # noqa: E402
 import epc_ctypes  # noqa: E402
 import fem_cases  # noqa: E402
 import force_errors  # noqa: E402
@@ -62,6 +66,8 @@ def parse_args(argv):
     p.add_argument("--readme", default=os.path.join(REPO, "README.md"),
                    help="README whose generated table (between its markers) a full run rewrites")
     p.add_argument("--no-readme", action="store_true", help="leave the README alone")
+    p.add_argument("--no-dem", action="store_true",
+                   help="do not run the DEM validation tests (tests/dem) for the DEM figures")
     p.add_argument("--quick", action="store_true", help="3 repetitions, 0.02 s, 10000 contacts (a smoke run)")
     args = p.parse_args(argv)
     if args.quick:
@@ -85,9 +91,13 @@ def build(args):
         log(f"configuring {args.build}")
         subprocess.run(["cmake", "-S", REPO, "-B", args.build, "-DCMAKE_BUILD_TYPE=Release", "-DEPC_BUILD_BENCH=ON"],
                        check=True)
-    log("building epcontact, epc_bench_laws, epc_bench_effects")
-    subprocess.run(["cmake", "--build", args.build, "-j2", "--target", "epcontact", "epc_bench_laws",
-                    "epc_bench_effects"], check=True)
+    targets = ["epcontact", "epc_bench_laws", "epc_bench_effects"]
+    if not args.no_dem:  # the DEM figures need the DEM tests, when the build has them (EPC_BUILD_TESTS)
+        listing = subprocess.run(["cmake", "--build", args.build, "--target", "help"], capture_output=True, text=True)
+        if "epc_dem_tests" in listing.stdout:
+            targets.append("epc_dem_tests")
+    log("building " + ", ".join(targets))
+    subprocess.run(["cmake", "--build", args.build, "-j2", "--target"] + targets, check=True)
 
 
 def run_benchmark(args, name, sizes, repetitions, min_time):
@@ -192,11 +202,26 @@ def main(argv=None):
     md, _, _, readme_text = report.write(args.out, laws, accuracy, cases, problems, laws_cost, effects_cost, settings,
                                          curves, stick)
     log(f"wrote {md}, accuracy_vs_cost.png, restitution.png, sticking.png")
+    dem_text = None
+    dem_binary = None if args.no_dem else dem_summary.find_binary(args.build)
+    if dem_binary:
+        log(f"running {os.path.relpath(dem_binary, REPO)} for the DEM figures")
+        dem_rows, dem_passed = dem_summary.run(dem_binary)
+        with open(md, "a") as f:
+            f.write("\n" + "\n".join(dem_summary.markdown(dem_rows, dem_passed)))
+        dem_text = dem_summary.paragraph(dem_rows, dem_passed) if dem_rows else None
+    elif not args.no_dem:
+        log(f"no tests/dem/epc_dem_tests below {args.build}: DEM figures not updated")
     if readme_text and not args.no_readme and not args.quick:
         if readme_summary.update(args.readme, readme_text):
             log(f"updated the accuracy-versus-cost table in {args.readme}")
         else:
             log(f"{args.readme} has no {readme_summary.BEGIN!r} marker: not updated")
+    if dem_text and not args.no_readme and not args.quick:
+        if dem_summary.update(args.readme, dem_text):
+            log(f"updated the DEM figures in {args.readme}")
+        else:
+            log(f"{args.readme} has no {dem_summary.BEGIN!r} marker: DEM figures not updated")
     return 0
 
 

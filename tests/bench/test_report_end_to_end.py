@@ -15,7 +15,7 @@ def run(tmp_path, fem_dir, readme=None):
     if not readme.exists():
         readme.write_text("x\n")
     assert accuracy_vs_cost.main(["--library", LIBRARY, "--out", str(out), "--fem-dir", str(fem_dir),
-                                  "--reference-size", "500", "--repetitions", "1", "--readme", str(readme)] + JSON) == 0
+                                  "--reference-size", "500", "--repetitions", "1", "--readme", str(readme), "--no-dem"] + JSON) == 0
     for name in ("accuracy_vs_cost.png", "restitution.png", "sticking.png"):
         assert (out / name).stat().st_size > 1000
     return (out / "accuracy_vs_cost.md").read_text()

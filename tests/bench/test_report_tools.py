@@ -186,3 +186,28 @@ def test_sticking_map_sticks_below_the_jkr_sticking_velocity(library):
     above = [i for i, v in enumerate(result["velocities"]) if v > 2 * result["v_y"]]
     assert above and all(thornton["e"][i] < hertz["e"][i] - 0.05 for i in above)
     assert any("Sticking and bouncing" in line for line in sticking.markdown(result))
+
+
+def test_dem_summary_reads_the_dem_rows_and_rewrites_its_readme_block_only(tmp_path):
+    import dem_summary
+    text = "\n".join([
+        "noise before",
+        "dem_row,fem_hemisphere,0,r60_nu22.csv,wall,1,5,1,1.6e-03,-4.1e-03,1.3e-01,-1.77e-01",
+        "dem_row,fem_hemisphere,0,r150_nu35.csv,wall,6,421.85,0,-1.96e-02,2.818e-01,6.9e-01,-1.79e-01",
+        "dem_row,fem_hemisphere,0,r150_nu35.csv,wall,5,150,1,-4.6e-03,4.7e-03,6.8e-01,-3.2e-01",
+        "dem_row,fem_data,1,r200_nu30.csv,wall,3,51.98,1,2.9e-03,-1.56e-02,5.2e-01,-3.7e-01"])
+    rows = dem_summary.parse(text)
+    assert len(rows) == 4 and rows[1]["case"] == "r150_nu35" and not rows[1]["fitted"] and rows[0]["x"] == 5.0
+    p = dem_summary.paragraph(rows, True)
+    assert "the whole-hemisphere FEM (r60_nu22, r150_nu35; `rathbone` with `calibration` 0" in p
+    assert "reaching 5–150 δ_y" in p and "within 0.5 % and its restitution within 0.5 %" in p
+    assert "r150_nu35 to 422 δ_y) δ_max is -2.0 % and e +28.2 % off" in p
+    assert "the truncated-region FEM (r200_nu30; `rathbone` with `calibration` 1" in p and "within 1.6 %" in p
+    assert "Thornton's restitution is 18–37 % too low" in p and "failures" not in p
+    assert "failures" in dem_summary.paragraph(rows, False)
+    readme = tmp_path / "README.md"
+    readme.write_text(f"a\n{dem_summary.BEGIN}\nold\n{dem_summary.END}\nb\n")
+    assert dem_summary.update(str(readme), p)
+    assert readme.read_text() == f"a\n{dem_summary.BEGIN}\n{p}\n{dem_summary.END}\nb\n"
+    (tmp_path / "other.md").write_text("no markers\n")
+    assert not dem_summary.update(str(tmp_path / "other.md"), p)

@@ -112,6 +112,16 @@ double sphere_mass(const FemCase& fem) { return kDensity * 4.0 / 3.0 * M_PI * st
 
 double relative_error(double value, double reference) { return value / reference - 1.0; }
 
+// One machine-readable line per impact, for bench/dem_summary.py (which writes the README's DEM figures):
+// dem_row,<FEM folder>,<calibration>,<file>,<setting>,<impact>,<FEM δ_max/δ_y of one sphere>,<within the fitted
+// range>,<rathbone δ_max error>,<rathbone e error>,<thornton δ_max error>,<thornton e error> (relative errors).
+void print_row(const Reference& ref, const char* file, const char* setting, size_t impact, double x_fem, bool fitted,
+               double rb_dmax, double rb_e, double th_dmax, double th_e) {
+    const std::string folder(ref.folder);
+    std::printf("dem_row,%s,%g,%s,%s,%zu,%.6g,%d,%.6e,%.6e,%.6e,%.6e\n", folder.substr(folder.rfind('/') + 1).c_str(),
+                ref.calibration, file, setting, impact, x_fem, fitted ? 1 : 0, rb_dmax, rb_e, th_dmax, th_e);
+}
+
 // Linear interpolation of F(δ) on samples (sorted here by overlap).
 double interpolate(std::vector<Point> curve, double overlap) {
     std::sort(curve.begin(), curve.end(), [](const Point& a, const Point& b) { return a.overlap < b.overlap; });
@@ -221,6 +231,8 @@ void check_repeated_impacts(const Reference& ref, const char* file, int first, i
                     100 * rb_dmax, r.restitution, 100 * rb_e, t.max_overlap / 2 / dy_flat, 100 * th_dmax, t.restitution,
                     100 * th_e, rb.residual[k], th.residual[k], static_cast<long long>(r.steps),
                     fitted ? "" : "  (beyond the fitted range)");
+        print_row(ref, file, first == 0 ? "pair_path" : "pair_20_50", k + 1,
+                  x.max_overlap / 2 / dy_flat, fitted, rb_dmax, rb_e, th_dmax, th_e);
         SCOPED_TRACE(std::string(file) + " impact " + std::to_string(k + 1));
         // The Rathbone-type law against the FEM.
         EXPECT_LE(std::fabs(rb_dmax), fitted ? ref.delta_max_tolerance : ref.delta_max_tolerance_beyond);
@@ -374,6 +386,7 @@ void check_wall_restitution(const Reference& ref) {
                         100 * rb_dmax, r.restitution, 100 * rb_e, t.max_overlap / fem.delta_y, 100 * th_dmax,
                         t.restitution, 100 * th_e, rb.residual[0], th.residual[0],
                         fitted ? "" : "  (beyond the fitted range)");
+            print_row(ref, file, "wall", k + 1, x.max_overlap / fem.delta_y, fitted, rb_dmax, rb_e, th_dmax, th_e);
             SCOPED_TRACE(std::string(file) + " FEM maximum " + std::to_string(k));
             EXPECT_LE(std::fabs(rb_dmax), fitted ? ref.delta_max_tolerance : ref.delta_max_tolerance_beyond);
             EXPECT_LE(std::fabs(rb_e), fitted ? ref.restitution_tolerance : ref.restitution_tolerance_beyond);
