@@ -501,7 +501,8 @@ def restitution_figure(path, laws, accuracy, cases, curves):
         v, e = curves[law].get(name, ([], []))
         ax.plot(np.asarray(v) / scale, e, color=colors[law], lw=1.2, label=law)
     markers = "o^sDvP*X"
-    for i, case in enumerate(cases):
+    shown = [c for c in cases if c.name in grid(cases)]  # the mesh and increment checks would only crowd it
+    for i, case in enumerate(shown):
         ev = accuracy[laws[0]]["restitution"].get(case.name, [])
         vy = yield_velocity(case)
         ax.scatter([r["velocity"] / vy for r in ev], [r["e_fem"] for r in ev], marker=markers[i % len(markers)],
