@@ -22,53 +22,55 @@ target_compile_options(epc_abi_c99_header PRIVATE -std=c99 -pedantic -Werror -Wa
 add_test(NAME abi.c99_header COMMAND epc_abi_c99_header)
 
 # ---- the ABI guard ------------------------------------------------------------------------------------------------
-# abi-dumper needs DWARF, so the guard dumps a copy of libepcontact.so built from the same sources and options as
-# capi's target, plus -g -Og. With the public headers as system headers and -femit-struct-debug-detailed=sys, full
-# type information is kept only for structs the public header defines: the opaque handles (epc_law, epc_contact)
-# stay opaque in the dump, as they are to every caller, and their private contents never count as ABI.
-get_target_property(_epc_sources epcontact SOURCES)
-get_target_property(_epc_source_dir epcontact SOURCE_DIR)
-set(_epc_abi_sources)
-foreach(_source IN LISTS _epc_sources)
-  if(_source MATCHES "^\\$<" OR IS_ABSOLUTE "${_source}")
-    list(APPEND _epc_abi_sources "${_source}")
-  else()
-    list(APPEND _epc_abi_sources "${_epc_source_dir}/${_source}")
-  endif()
-endforeach()
-add_library(epcontact_abi_debug SHARED ${_epc_abi_sources})
-foreach(_property INCLUDE_DIRECTORIES COMPILE_DEFINITIONS COMPILE_OPTIONS LINK_OPTIONS LINK_LIBRARIES)
-  get_target_property(_value epcontact ${_property})
-  if(_value)
-    set_property(TARGET epcontact_abi_debug PROPERTY ${_property} "${_value}")
-  endif()
-endforeach()
-target_include_directories(epcontact_abi_debug SYSTEM BEFORE PRIVATE ${_epc_source_dir}/include)
-target_compile_options(epcontact_abi_debug PRIVATE -g -Og -femit-struct-debug-detailed=sys)
-set_target_properties(epcontact_abi_debug PROPERTIES
-  OUTPUT_NAME epcontact VERSION ${PROJECT_VERSION} SOVERSION ${EPC_ABI_VERSION}
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/abi-debug)
+# Not in sanitizer builds: a sanitized library has another register allocation and an ASan runtime that abi-dumper
+# cannot load, so its dump would say nothing about the release ABI, which the ordinary build checks; the debug copy
+# is then not built at all (it served only these two tests).
+if(NOT EPC_SANITIZE)
+  # abi-dumper needs DWARF, so the guard dumps a copy of libepcontact.so built from the same sources and options as
+  # capi's target, plus -g -Og. With the public headers as system headers and -femit-struct-debug-detailed=sys, full
+  # type information is kept only for structs the public header defines: the opaque handles (epc_law, epc_contact)
+  # stay opaque in the dump, as they are to every caller, and their private contents never count as ABI.
+  get_target_property(_epc_sources epcontact SOURCES)
+  get_target_property(_epc_source_dir epcontact SOURCE_DIR)
+  set(_epc_abi_sources)
+  foreach(_source IN LISTS _epc_sources)
+    if(_source MATCHES "^\\$<" OR IS_ABSOLUTE "${_source}")
+      list(APPEND _epc_abi_sources "${_source}")
+    else()
+      list(APPEND _epc_abi_sources "${_epc_source_dir}/${_source}")
+    endif()
+  endforeach()
+  add_library(epcontact_abi_debug SHARED ${_epc_abi_sources})
+  foreach(_property INCLUDE_DIRECTORIES COMPILE_DEFINITIONS COMPILE_OPTIONS LINK_OPTIONS LINK_LIBRARIES)
+    get_target_property(_value epcontact ${_property})
+    if(_value)
+      set_property(TARGET epcontact_abi_debug PROPERTY ${_property} "${_value}")
+    endif()
+  endforeach()
+  target_include_directories(epcontact_abi_debug SYSTEM BEFORE PRIVATE ${_epc_source_dir}/include)
+  target_compile_options(epcontact_abi_debug PRIVATE -g -Og -femit-struct-debug-detailed=sys)
+  set_target_properties(epcontact_abi_debug PROPERTIES
+    OUTPUT_NAME epcontact VERSION ${PROJECT_VERSION} SOVERSION ${EPC_ABI_VERSION}
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/abi-debug)
 
-add_test(NAME abi.compliance
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/abi_check.sh $<TARGET_SONAME_FILE:epcontact_abi_debug> ${EPC_ABI_HEADER_DIR}
-          ${CMAKE_CURRENT_SOURCE_DIR}/baseline ${CMAKE_CURRENT_BINARY_DIR}/compliance)
-add_test(NAME abi.compliance_detects_breaks
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/abi_guard_selftest.sh
-          ${CMAKE_CURRENT_SOURCE_DIR}/baseline/epcontact-abi${EPC_ABI_VERSION}.dump
-          ${CMAKE_CURRENT_BINARY_DIR}/compliance_selftest)
+  add_test(NAME abi.compliance
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/abi_check.sh $<TARGET_SONAME_FILE:epcontact_abi_debug> ${EPC_ABI_HEADER_DIR}
+            ${CMAKE_CURRENT_SOURCE_DIR}/baseline ${CMAKE_CURRENT_BINARY_DIR}/compliance)
+  add_test(NAME abi.compliance_detects_breaks
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/abi_guard_selftest.sh
+            ${CMAKE_CURRENT_SOURCE_DIR}/baseline/epcontact-abi${EPC_ABI_VERSION}.dump
+            ${CMAKE_CURRENT_BINARY_DIR}/compliance_selftest)
+  set_tests_properties(abi.compliance abi.compliance_detects_breaks PROPERTIES LABELS "abi" TIMEOUT 120)
+endif()
+
 # ---- the hand-written mirrors of the header (ctypes in tests/python and bench, the dlopen Fortran module) ----------
 add_test(NAME abi.mirrors COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mirrors.py ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE:epcontact>)
-set_tests_properties(abi.api_table abi.table_markers abi.exports abi.soname abi.c99_header abi.compliance
-                     abi.compliance_detects_breaks abi.mirrors PROPERTIES LABELS "abi" TIMEOUT 120)
+set_tests_properties(abi.api_table abi.table_markers abi.exports abi.soname abi.c99_header abi.mirrors
+                     PROPERTIES LABELS "abi" TIMEOUT 120)
 # Label python too: it loads the library into the (uninstrumented) interpreter through ctypes, which a sanitized
 # library refuses, so the sanitizer step leaves it out with the other python tests.
 set_tests_properties(abi.mirrors PROPERTIES LABELS "abi;python")
-if(EPC_SANITIZE)
-  # A sanitized library has another register allocation and an ASan runtime that abi-dumper cannot load: its dump
-  # says nothing about the release ABI, which the ordinary build checks.
-  set_tests_properties(abi.compliance abi.compliance_detects_breaks PROPERTIES DISABLED TRUE)
-endif()
 
 # ---- dlopen users: examples/user_subroutine -----------------------------------------------------------------------
 if(NOT TARGET epc_usub_host)
