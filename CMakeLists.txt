@@ -66,3 +66,15 @@ endif()
 if(EPC_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# A sanitizer build serves one ctest run (tests/sanitize.sh asan): what no test of that run executes is not built by
+# default there. The static library feeds only the Python wheel, the install tests and the fuzz engine (none of which
+# run sanitized: tests/python and the ABI dump copy leave themselves out); the checkpoint writer and the soak driver
+# are run by hand. The ordinary build still compiles all of them.
+if(EPC_SANITIZE)
+  foreach(_target IN ITEMS epcontact_static epc_write_checkpoint epc_soak)
+    if(TARGET ${_target})
+      set_target_properties(${_target} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+    endif()
+  endforeach()
+endif()
