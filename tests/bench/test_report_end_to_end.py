@@ -2,8 +2,11 @@
 and with none ("no FEM data" said clearly)."""
 import os
 
+import pytest
+
 import accuracy_vs_cost
 import epc_ctypes
+import readme_summary
 
 LIBRARY = os.environ["EPCONTACT_LIBRARY"]
 JSON = ["--laws-json", os.environ["EPC_BENCH_LAWS_JSON"], "--effects-json", os.environ["EPC_BENCH_EFFECTS_JSON"]]
@@ -21,13 +24,28 @@ def run(tmp_path, fem_dir, readme=None):
     return (out / "accuracy_vs_cost.md").read_text()
 
 
-import pytest
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    """report(fem_dir) -> (report text, README after the run): one run per FEM directory for all the tests of this
+    file that read it (the runs are most of its time). The README given has the markers, so the same run shows the
+    table rewritten between them; the README never changes the report."""
+    done = {}
+
+    def get(fem_dir):
+        if fem_dir not in done:
+            tmp_path = tmp_path_factory.mktemp("report")
+            readme = tmp_path / "README.md"
+            readme.write_text(f"before\n{readme_summary.BEGIN}\nstale table\n{readme_summary.END}\nafter\n")
+            text = run(tmp_path, fem_dir, readme)
+            done[fem_dir] = text, readme.read_text()
+        return done[fem_dir]
+    return get
 
 
 @pytest.mark.parametrize("fem_dir", [os.environ["EPC_FEM_DATA"], os.environ["EPC_FEM_DATA_OLD"]],
                          ids=["fem_hemisphere", "fem_data"])
-def test_report_names_every_law_and_path(tmp_path, fem_dir):
-    text = run(tmp_path, fem_dir)
+def test_report_names_every_law_and_path(report, fem_dir):
+    text = report(fem_dir)[0]
     for _, law, _ in epc_ctypes.Library(LIBRARY).catalogue():
         assert f"| {law} | batch |" in text and f"| {law} | handle |" in text
     assert "Cost of the effects" in text and "thornton_with_unused_arrays" in text
@@ -55,23 +73,19 @@ def test_report_without_fem_data_says_so(tmp_path):
     assert "cannot be answered: no FEM data" in text
 
 
-def test_held_out_cases_beyond_the_fitted_range_get_their_own_table(tmp_path):
+def test_held_out_cases_beyond_the_fitted_range_get_their_own_table(report):
     import fem_cases
     cases = fem_cases.load_cases(os.environ["EPC_FEM_DATA"])[0]
     limit = fem_cases.fitted_range(cases)
     longest = max(c.overlap.max() / c.delta_y for c in cases if c.role == "holdout")
-    text = run(tmp_path, os.environ["EPC_FEM_DATA"])
+    text = report(os.environ["EPC_FEM_DATA"])[0]
     assert (f"## Held-out cases within the fitted range (δ ≤ {limit:.0f} δ_y)" in text) == (longest > 1.1 * limit)
-    old = run(tmp_path, os.environ["EPC_FEM_DATA_OLD"])
+    old = report(os.environ["EPC_FEM_DATA_OLD"])[0]
     assert "within the fitted range" not in old  # fem_data: its held-out cases stop at the grid's 100 δ_y (104 vs 102)
 
 
-def test_readme_table_is_rewritten_between_its_markers_only(tmp_path):
-    import readme_summary
-    readme = tmp_path / "README.md"
-    readme.write_text(f"before\n{readme_summary.BEGIN}\nstale table\n{readme_summary.END}\nafter\n")
-    run(tmp_path, os.environ["EPC_FEM_DATA"], readme)
-    text = readme.read_text()
+def test_readme_table_is_rewritten_between_its_markers_only(report):
+    text = report(os.environ["EPC_FEM_DATA"])[1]
     assert text.startswith("before\n") and text.endswith("after\n") and "stale table" not in text
     for _, law, _ in epc_ctypes.Library(LIBRARY).catalogue():
         assert f"| `{law}` |" in text
