@@ -58,37 +58,69 @@ run_valgrind() {
   local list; list=$(mktemp)
   ctest --test-dir "$build" -L 'core|capi|abi|effects|laws|fuzz' --show-only=json-v1 | "$python" -c '
 import json, shlex, sys
-seen = set()
+seen, whole, single = set(), [], []
 for t in json.load(sys.stdin)["tests"]:
     cmd = t.get("command") or []
+    props = {p["name"]: p["value"] for p in t.get("properties", [])}
+    environment = list(props.get("ENVIRONMENT", []))
+    if cmd and cmd[0].rsplit("/", 1)[-1] == "env":
+        # "env NAME=VALUE... program": memcheck does not follow exec, so it would check env(1) and run the program
+        # natively. The assignments join the environment and the program itself runs under valgrind.
+        rest = cmd[1:]
+        while rest and "=" in rest[0] and not rest[0].startswith("-"):
+            environment.append(rest.pop(0))
+        if not rest or rest[0].startswith("-"):
+            continue  # env with options (-u): only under expect_failure.sh, skipped below anyway
+        cmd = rest
     if not cmd or cmd[0].endswith(("python3", "python", "sh", "bash", "cmake", "ctest")):
         continue  # scripts: nothing of ours to check under memcheck
-    props = {p["name"]: p["value"] for p in t.get("properties", [])}
+    if "--subroutine" in cmd and "--threads" not in cmd:
+        continue  # the user-subroutine host: its two-thread run makes every call of the one-thread run, on two threads
     gtest = any(a.startswith("--gtest_filter") for a in cmd)
     key = cmd[0] if gtest else tuple(cmd)
     if key in seen:
         continue
     seen.add(key)
     run = [cmd[0]] if gtest else cmd
-    env = " ".join(shlex.quote(e) for e in props.get("ENVIRONMENT", []))
+    env = " ".join(shlex.quote(e) for e in environment)
     cwd = props.get("WORKING_DIRECTORY", ".")
-    print(shlex.quote(cwd) + "\x1f" + env + "\x1f" + " ".join(shlex.quote(a) for a in run))  # \x1f: empty fields survive
+    line = shlex.quote(cwd) + "\x1f" + env + "\x1f" + " ".join(shlex.quote(a) for a in run)  # \x1f: empty fields survive
+    (whole if gtest else single).append(line)
+# The GoogleTest binaries first: they are the long runs, and started first they pack best onto the parallel slots.
+print("\n".join(whole + single))
 ' > "$list"
-  local memcheck=0 failing=0 count=0 cwd env cmd status
+  # Memcheck runs one thread at a time: one valgrind per core ($jobs at once), each job's status, time and stderr kept
+  # in $results and reported in list order once all have ended.
+  local memcheck=0 failing=0 count=0 cwd env cmd status seconds k results
+  results=$(mktemp -d)
   while IFS=$'\x1f' read -r cwd env cmd; do
     count=$((count + 1))
-    echo "sanitize: valgrind $cmd"
-    status=0
-    (cd "$cwd" && eval "env EPC_STRESS_SCALE=0.01 $env valgrind -q --error-exitcode=99 --leak-check=full \
-        --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect $cmd" >/dev/null) || status=$?
+    while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+    printf '%s\n' "$cmd" > "$results/$count.cmd"
+    (
+      t1=$(date +%s) status=0
+      (cd "$cwd" && eval "env EPC_STRESS_SCALE=0.01 $env valgrind -q --error-exitcode=99 --leak-check=full \
+          --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect $cmd" >/dev/null \
+          2>"$results/$count.err") || status=$?
+      echo "$status $(( $(date +%s) - t1 ))" > "$results/$count.status"
+    ) < /dev/null &
+  done < "$list"
+  wait
+  for k in $(seq 1 "$count"); do
+    cmd=$(cat "$results/$k.cmd")
+    read -r status seconds < "$results/$k.status"
+    echo "sanitize: valgrind ${seconds} s: $cmd"
     if [ "$status" -eq 99 ]; then
+      cat "$results/$k.err" >&2
       echo "sanitize: valgrind found memory errors in: $cmd" >&2
       memcheck=$((memcheck + 1))
     elif [ "$status" -ne 0 ]; then
+      cat "$results/$k.err" >&2
       echo "sanitize: (test failures, no memory error, under valgrind: $cmd)" >&2
       failing=$((failing + 1))
     fi
-  done < "$list"
+  done
+  rm -rf "$results"
   rm -f "$list"
   echo "sanitize: valgrind ran $count executables: $memcheck with memory errors, $failing with failing tests"
   elapsed "valgrind" "$t0"
