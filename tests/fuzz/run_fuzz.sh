@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Fuzzes the C ABI with libFuzzer: configures a clang build of the library with
-# -fsanitize=fuzzer-no-link,address,undefined, builds the harnesses of tests/fuzz only, and runs each in turn:
-# epc_fuzz_capi for SECONDS, then epc_fuzz_sequence, epc_fuzz_differential and epc_fuzz_scene for
-# EPC_FUZZ_HARNESS_SECONDS each (CI: 60 + 3 x 40 s). Long campaigns over all cores: tests/fuzz/campaign.sh.
+# -fsanitize=fuzzer-no-link,address,undefined, builds the harnesses of tests/fuzz only, and runs them, one per core
+# at a time: epc_fuzz_capi for SECONDS, epc_fuzz_sequence, epc_fuzz_differential and epc_fuzz_scene for
+# EPC_FUZZ_HARNESS_SECONDS each (CI: 60 + 3 x 40 s of fuzzing, about 100 s on 2 cores). Long campaigns over all
+# cores: tests/fuzz/campaign.sh.
 #   tests/fuzz/run_fuzz.sh [SECONDS]      default $EPC_FUZZ_SECONDS or 60 (CI); e.g. 3600 on demand
 # Environment: EPC_FUZZ_BUILD_DIR (default build-fuzz), EPC_FUZZ_JOBS (parallel fuzzing processes, default 1),
 # EPC_FUZZ_SEED (default a fixed seed; 0 = random), EPC_FUZZ_HARNESS_SECONDS (default 40),
@@ -42,8 +43,14 @@ cmake --build "$build" --target "${targets[@]}" -j"$(nproc)"
 
 parallel=()
 [ "$jobs" -gt 1 ] && parallel=(-jobs="$jobs" -workers="$jobs")
-status=0
-for h in "${harnesses[@]}"; do
+# Harnesses run side by side, one per core (each fuzzing process is single-threaded: run one after another they left
+# the other core idle), each with its own seed, time and corpus as before; its output goes to logs/<harness>.log and
+# is shown when it ends. CI: capi 60 s beside sequence 40 s, then differential and scene: about 100 s instead of 180.
+slots=$(( $(nproc) / jobs )); [ "$slots" -ge 1 ] || slots=1
+logs="$build/logs"
+mkdir -p "$logs"
+run_one() {
+  local h=$1 work seeds time status=0
   # capi keeps its historical directories (corpus/, regressions/); the others have corpora/<name>, regressions/<name>.
   if [ "$h" = capi ]; then
     work="$build/corpus" seeds=("$root/tests/fuzz/corpus" "$root/tests/fuzz/regressions") time=$seconds
@@ -51,15 +58,32 @@ for h in "${harnesses[@]}"; do
     work="$build/corpus-$h" seeds=("$root/tests/fuzz/corpora/$h" "$root/tests/fuzz/regressions/$h") time=$harness_seconds
   fi
   mkdir -p "$work" "$build/artifacts/$h"
-  echo "run_fuzz: $h for ${time}s with $jobs process(es)"
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     "$build/tests/fuzz/epc_fuzz_$h" -max_total_time="$time" -seed="$seed" -timeout=300 -rss_limit_mb=2048 \
-    -print_final_stats=1 "${parallel[@]}" -artifact_prefix="$build/artifacts/$h/" "$work" "${seeds[@]}" || status=$?
-  if [ "$status" -ne 0 ]; then
-    echo "run_fuzz: $h FAILED (status $status). Crash inputs:" >&2
+    -print_final_stats=1 "${parallel[@]}" -artifact_prefix="$build/artifacts/$h/" "$work" "${seeds[@]}" \
+    > "$logs/$h.log" 2>&1 || status=$?
+  echo "$status" > "$logs/$h.status"
+}
+for h in "${harnesses[@]}"; do
+  while [ "$(jobs -rp | wc -l)" -ge "$slots" ]; do wait -n || true; done
+  echo "run_fuzz: $h for $([ "$h" = capi ] && echo "$seconds" || echo "$harness_seconds")s with $jobs process(es)"
+  rm -f "$logs/$h.status"
+  run_one "$h" < /dev/null &
+done
+wait
+status=0
+for h in "${harnesses[@]}"; do
+  s=$(cat "$logs/$h.status" 2>/dev/null || echo 1)
+  if [ "$s" -ne 0 ]; then
+    tail -n 80 "$logs/$h.log" >&2
+    echo "run_fuzz: $h FAILED (status $s; whole output in $logs/$h.log). Crash inputs:" >&2
     ls -l "$build/artifacts/$h/" >&2
     echo "Copy them to tests/fuzz/regressions/ (ctest fuzz.*regressions replays them) and report the bug." >&2
-    break
+    status=$s
+  else
+    echo "run_fuzz: $h: $(grep -E '^(#[0-9]+ +DONE|Done [0-9]+ runs)' "$logs/$h.log" | tail -n 1)" \
+      "$(grep -o 'cov: [0-9]* ft: [0-9]*' "$logs/$h.log" | tail -n 1)"
+    grep -E '^(stat::number_of_executed_units|epc_fuzz_calls)' "$logs/$h.log" | sed "s/^/run_fuzz: $h: /"
   fi
 done
 exit "$status"
