@@ -1,13 +1,18 @@
 #!/usr/bin/env bash
-# Memory and undefined-behaviour checks, about 10 minutes on 2 cores:
+# Memory and undefined-behaviour checks on 2 cores. Each step builds only what its own runs need, and runs one job
+# per core. Measured cold on a shared 2-core machine (load 12-17, so several times CI's wall times; the ratios are
+# what carries over): the builds are most of every step, and the library's kernels (core/src/batch.cpp, impact.cpp,
+# vector_batch.cpp, contact.cpp) the largest part of each (1099 of 3054 s of compiling in the release build; all but
+# the tests and the Python extension in the tsan and fuzz builds); tsan 1558 s of which its ctest 58 s; fuzz 140 s
+# with the library already built, 100 s of it fuzzing (was 180 s, one harness after another).
 #   asan      the whole test suite built with EPC_SANITIZE=ON (AddressSanitizer + UndefinedBehaviorSanitizer,
 #             -fno-sanitize-recover=all) in its own build directory, run by ctest, less the labels that cannot run
 #             under ASan (python: the extension would load into an uninstrumented interpreter; fem, peer, lammps:
 #             external programs; install: builds a downstream project against the library; bench: timings)
 #   valgrind  the C ABI tests (ctest labels core, capi, abi, effects, laws, fuzz: compiled programs calling the
 #             public header) of the ordinary build under valgrind memcheck (--leak-check=full), one run per test
-#             executable. A memcheck error exits 99 (--error-exitcode=99), so it is told apart from a test that
-#             fails on its own (reported too; the asan step shows which).
+#             executable, one valgrind per core at a time. A memcheck error exits 99 (--error-exitcode=99), so it is
+#             told apart from a test that fails on its own (reported too; the asan step shows which).
 #   tsan      the threaded tests (tests/threads: many threads on one law, one handle per thread, thread-local errors,
 #             a shared scene; Python threads on one law with the GIL released) built with gcc
 #             -fsanitize=thread in their own build directory (only those targets), run by ctest; any report fails
@@ -32,7 +37,10 @@ elapsed() { echo "sanitize: $1 took $(( $(date +%s) - $2 )) s"; }
 run_asan() {
   local t0; t0=$(date +%s)
   # Benchmarks and the LAMMPS example are left out of this build: timings mean nothing under ASan, and their
-  # ctests are excluded below anyway (bench, lammps), so building them would only cost CI time.
+  # ctests are excluded below anyway (bench, lammps), so building them would only cost CI time. EPC_SANITIZE itself
+  # leaves out what no sanitized test runs (the ABI dump copy, the static library, the checkpoint writer, the soak
+  # driver; CMakeLists.txt, tests/abi): 111 compiles, was 129, about 13 % of the build by the per-file costs of a cold
+  # release build (ninja log: 378 of 2900 s).
   # -O1, as the sanitizers' documentation advises: full speed is not the point here. The instrumented build of the
   # template-heavy kernels (every law × every effect combination) dominated this step (16 min at -O3, 14.6 at -O1)
   # until EPC_SANITIZE stopped flattening them (EPC_NO_FLATTEN, batch.hpp): step 877 s -> 447 s, build about 4 min.
