@@ -3,8 +3,10 @@
 # per core. Measured cold on a shared 2-core machine (load 12-17, so several times CI's wall times; the ratios are
 # what carries over): the builds are most of every step, and the library's kernels (core/src/batch.cpp, impact.cpp,
 # vector_batch.cpp, contact.cpp) the largest part of each (1099 of 3054 s of compiling in the release build; all but
-# the tests and the Python extension in the tsan and fuzz builds); tsan 1558 s of which its ctest 58 s; fuzz 140 s
-# with the library already built, 100 s of it fuzzing (was 180 s, one harness after another).
+# the tests and the Python extension in the tsan and fuzz builds); valgrind 517 s for 1032 s of memcheck runs (the
+# DEM tests 455 s and the effects tests 338 s of them: with two at a time the step is bound by its total, no longer
+# by one core); tsan 1558 s of which its ctest 58 s; fuzz 140 s with the library already built, 104 s of it fuzzing
+# (was 180 s, one harness after another).
 #   asan      the whole test suite built with EPC_SANITIZE=ON (AddressSanitizer + UndefinedBehaviorSanitizer,
 #             -fno-sanitize-recover=all) in its own build directory, run by ctest, less the labels that cannot run
 #             under ASan (python: the extension would load into an uninstrumented interpreter; fem, peer, lammps:
