@@ -1,13 +1,20 @@
 #!/usr/bin/env bash
-# Memory and undefined-behaviour checks, about 10 minutes on 2 cores:
+# Memory and undefined-behaviour checks on 2 cores. Each step builds only what its own runs need, and runs one job
+# per core. Measured cold on a shared 2-core machine (load 12-17, so several times CI's wall times; the ratios are
+# what carries over): the builds are most of every step, and the library's kernels (core/src/batch.cpp, impact.cpp,
+# vector_batch.cpp, contact.cpp) the largest part of each (1099 of 3054 s of compiling in the release build; all but
+# the tests and the Python extension in the tsan and fuzz builds); valgrind 517 s for 1032 s of memcheck runs (the
+# DEM tests 455 s and the effects tests 338 s of them: with two at a time the step is bound by its total, no longer
+# by one core); tsan 1558 s of which its ctest 58 s; fuzz 140 s with the library already built, 104 s of it fuzzing
+# (was 180 s, one harness after another).
 #   asan      the whole test suite built with EPC_SANITIZE=ON (AddressSanitizer + UndefinedBehaviorSanitizer,
 #             -fno-sanitize-recover=all) in its own build directory, run by ctest, less the labels that cannot run
 #             under ASan (python: the extension would load into an uninstrumented interpreter; fem, peer, lammps:
 #             external programs; install: builds a downstream project against the library; bench: timings)
 #   valgrind  the C ABI tests (ctest labels core, capi, abi, effects, laws, fuzz: compiled programs calling the
 #             public header) of the ordinary build under valgrind memcheck (--leak-check=full), one run per test
-#             executable. A memcheck error exits 99 (--error-exitcode=99), so it is told apart from a test that
-#             fails on its own (reported too; the asan step shows which).
+#             executable, one valgrind per core at a time. A memcheck error exits 99 (--error-exitcode=99), so it is
+#             told apart from a test that fails on its own (reported too; the asan step shows which).
 #   tsan      the threaded tests (tests/threads: many threads on one law, one handle per thread, thread-local errors,
 #             a shared scene; Python threads on one law with the GIL released) built with gcc
 #             -fsanitize=thread in their own build directory (only those targets), run by ctest; any report fails
@@ -32,7 +39,10 @@ elapsed() { echo "sanitize: $1 took $(( $(date +%s) - $2 )) s"; }
 run_asan() {
   local t0; t0=$(date +%s)
   # Benchmarks and the LAMMPS example are left out of this build: timings mean nothing under ASan, and their
-  # ctests are excluded below anyway (bench, lammps), so building them would only cost CI time.
+  # ctests are excluded below anyway (bench, lammps), so building them would only cost CI time. EPC_SANITIZE itself
+  # leaves out what no sanitized test runs (the ABI dump copy, the static library, the checkpoint writer, the soak
+  # driver; CMakeLists.txt, tests/abi): 111 compiles, was 129, about 13 % of the build by the per-file costs of a cold
+  # release build (ninja log: 378 of 2900 s).
   # -O1, as the sanitizers' documentation advises: full speed is not the point here. The instrumented build of the
   # template-heavy kernels (every law × every effect combination) dominated this step (16 min at -O3, 14.6 at -O1)
   # until EPC_SANITIZE stopped flattening them (EPC_NO_FLATTEN, batch.hpp): step 877 s -> 447 s, build about 4 min.
@@ -58,37 +68,69 @@ run_valgrind() {
   local list; list=$(mktemp)
   ctest --test-dir "$build" -L 'core|capi|abi|effects|laws|fuzz' --show-only=json-v1 | "$python" -c '
 import json, shlex, sys
-seen = set()
+seen, whole, single = set(), [], []
 for t in json.load(sys.stdin)["tests"]:
     cmd = t.get("command") or []
+    props = {p["name"]: p["value"] for p in t.get("properties", [])}
+    environment = list(props.get("ENVIRONMENT", []))
+    if cmd and cmd[0].rsplit("/", 1)[-1] == "env":
+        # "env NAME=VALUE... program": memcheck does not follow exec, so it would check env(1) and run the program
+        # natively. The assignments join the environment and the program itself runs under valgrind.
+        rest = cmd[1:]
+        while rest and "=" in rest[0] and not rest[0].startswith("-"):
+            environment.append(rest.pop(0))
+        if not rest or rest[0].startswith("-"):
+            continue  # env with options (-u): only under expect_failure.sh, skipped below anyway
+        cmd = rest
     if not cmd or cmd[0].endswith(("python3", "python", "sh", "bash", "cmake", "ctest")):
         continue  # scripts: nothing of ours to check under memcheck
-    props = {p["name"]: p["value"] for p in t.get("properties", [])}
+    if "--subroutine" in cmd and "--threads" not in cmd:
+        continue  # the user-subroutine host: its two-thread run makes every call of the one-thread run, on two threads
     gtest = any(a.startswith("--gtest_filter") for a in cmd)
     key = cmd[0] if gtest else tuple(cmd)
     if key in seen:
         continue
     seen.add(key)
     run = [cmd[0]] if gtest else cmd
-    env = " ".join(shlex.quote(e) for e in props.get("ENVIRONMENT", []))
+    env = " ".join(shlex.quote(e) for e in environment)
     cwd = props.get("WORKING_DIRECTORY", ".")
-    print(shlex.quote(cwd) + "\x1f" + env + "\x1f" + " ".join(shlex.quote(a) for a in run))  # \x1f: empty fields survive
+    line = shlex.quote(cwd) + "\x1f" + env + "\x1f" + " ".join(shlex.quote(a) for a in run)  # \x1f: empty fields survive
+    (whole if gtest else single).append(line)
+# The GoogleTest binaries first: they are the long runs, and started first they pack best onto the parallel slots.
+print("\n".join(whole + single))
 ' > "$list"
-  local memcheck=0 failing=0 count=0 cwd env cmd status
+  # Memcheck runs one thread at a time: one valgrind per core ($jobs at once), each job's status, time and stderr kept
+  # in $results and reported in list order once all have ended.
+  local memcheck=0 failing=0 count=0 cwd env cmd status seconds k results
+  results=$(mktemp -d)
   while IFS=$'\x1f' read -r cwd env cmd; do
     count=$((count + 1))
-    echo "sanitize: valgrind $cmd"
-    status=0
-    (cd "$cwd" && eval "env EPC_STRESS_SCALE=0.01 $env valgrind -q --error-exitcode=99 --leak-check=full \
-        --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect $cmd" >/dev/null) || status=$?
+    while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+    printf '%s\n' "$cmd" > "$results/$count.cmd"
+    (
+      t1=$(date +%s) status=0
+      (cd "$cwd" && eval "env EPC_STRESS_SCALE=0.01 $env valgrind -q --error-exitcode=99 --leak-check=full \
+          --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect $cmd" >/dev/null \
+          2>"$results/$count.err") || status=$?
+      echo "$status $(( $(date +%s) - t1 ))" > "$results/$count.status"
+    ) < /dev/null &
+  done < "$list"
+  wait
+  for k in $(seq 1 "$count"); do
+    cmd=$(cat "$results/$k.cmd")
+    read -r status seconds < "$results/$k.status"
+    echo "sanitize: valgrind ${seconds} s: $cmd"
     if [ "$status" -eq 99 ]; then
+      cat "$results/$k.err" >&2
       echo "sanitize: valgrind found memory errors in: $cmd" >&2
       memcheck=$((memcheck + 1))
     elif [ "$status" -ne 0 ]; then
+      cat "$results/$k.err" >&2
       echo "sanitize: (test failures, no memory error, under valgrind: $cmd)" >&2
       failing=$((failing + 1))
     fi
-  done < "$list"
+  done
+  rm -rf "$results"
   rm -f "$list"
   echo "sanitize: valgrind ran $count executables: $memcheck with memory errors, $failing with failing tests"
   elapsed "valgrind" "$t0"
