@@ -29,15 +29,23 @@ class Contact {
     template <class MakeInput, class Result>
     auto update_checked(MakeInput&& make_input, Result&& result) {
         return visit_composite(*law_, [&](auto composite, const auto& p) {
-            using C = decltype(composite);
-            const ContactInput in = make_input(composite);
-            typename C::State s{};
-            std::copy_n(state_.begin(), C::state_size, s.begin());
-            const ContactOutput r = C::update(p, law_->effect_parameters, in, s);
-            std::copy_n(s.begin(), C::state_size, state_.begin());
-            branch_ = r.normal.branch;
-            return result(r);
+            return update_one(composite, p, make_input, result);
         });
+    }
+    // flatten (as the batch's run_batch, kernels/batch.hpp): the law's whole update is inlined here. The attributes
+    // on the law's and the composite's update (EPC_SCALAR_INLINE) do not reach into a copy that is itself inlined,
+    // so a law too large for GCC's own inlining (rathbone's update_lanes) was called out of line with its state
+    // through memory: callgrind, instructions per epc_contact_update, rathbone 303 -> 283, jackson_green
+    // 1328 -> 1178, walton_braun 201 -> 160, every law fewer.
+    template <class C, class P, class MakeInput, class Result>
+    EPC_FLATTEN auto update_one(C composite, const P& p, MakeInput& make_input, Result& result) {
+        const ContactInput in = make_input(composite);
+        typename C::State s{};
+        std::copy_n(state_.begin(), C::state_size, s.begin());
+        const ContactOutput r = C::update(p, law_->effect_parameters, in, s);
+        std::copy_n(s.begin(), C::state_size, state_.begin());
+        branch_ = r.normal.branch;
+        return result(r);
     }
 
 public:

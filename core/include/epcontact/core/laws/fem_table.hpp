@@ -64,6 +64,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <type_traits>
 
 #include "epcontact/core/error.hpp"
 #include "epcontact/core/stored_state.hpp"
@@ -112,11 +113,11 @@ struct FemTable {
         double root_yield_ratio;    // √(δ_y/R*)
         int calibration;            // the table: 1 or 2
         double size_term;           // K of the finite-sphere factor 1 + K h(x) (table 2; 0 for table 1)
-        bool cap_unloading;         // F = min(F_unl, F_virgin) below δ_m (table 2)
-        int nx, nxm, ns;            // the table's knot counts
-        const double* x;            // its loading knots (nx), uniform in ln x from 1
+        int nxm;                    // the table's count of turning-point knots (the update takes its knots from the
+                                    // table type itself, update_with<T>)
         double knots_per_log;       // (nx − 1)/ln x[nx − 1]: the knot interval of x is ⌊ln x · this⌋ (± 1)
         const double* xm;           // its turning-point knots (nxm)
+        double log_xm_step[max_nxm];  // ln(xm[k + 1]/xm[k]): the unloading weight then costs one log per step, not two
         double f[max_nx], df[max_nx];  // blended F/F_y and d(F/F_y)/dx at the x knots
         double rho[max_nxm];           // blended δ_res/δ_m at the x_m knots
         double rho_beta;               // decay exponent of 1 − ρ beyond the last x_m knot
@@ -145,12 +146,10 @@ struct FemTable {
     // Returns the weight of column j + 1 and j (the ν interval) through w_nu_out, j_out.
     template <class T, bool in_eps>
     static void blend(Parameters& p, double lambda, double poisson_ratio, int& j_out, double& w_nu_out) {
-        p.nx = T::nx;
         p.nxm = T::nxm;
-        p.ns = T::ns;
-        p.x = T::x;
         p.xm = T::xm;
         p.knots_per_log = (T::nx - 1) / std::log(T::x[T::nx - 1]);
+        for (int k = 0; k + 1 < T::nxm; ++k) p.log_xm_step[k] = std::log(T::xm[k + 1] / T::xm[k]);
         // ν column pair and weight (clamped to the grid).
         const double nu = std::clamp(poisson_ratio, T::nu[0], T::nu[T::cols - 1]);
         int j = 0;
@@ -188,7 +187,6 @@ struct FemTable {
         const int choice = static_cast<int>(read_parameter<FemTable>(setup, 0));
         p.calibration = choice == 0 ? newest_calibration : choice;
         p.size_term = 0.0;
-        p.cap_unloading = false;
         int j;
         double w_nu;
         if (p.calibration == 1) {
@@ -205,7 +203,6 @@ struct FemTable {
             const double root_eps = p.root_yield_ratio * p.pair.effective_modulus / body.plane_strain_modulus *
                                     std::min(1.0, std::exp(lambda - lambda_soft));
             p.size_term = kappa * root_eps;
-            p.cap_unloading = true;
         }
         // Exact anchors (the blend of equal values may differ from them in the last bit).
         p.f[0] = 1.0;
@@ -226,9 +223,10 @@ struct FemTable {
 
     // Virgin curve F/F_y and its x-derivative at x = δ/δ_y, with the finite-sphere factor 1 + K h(x) of table 2:
     // h = √x below yield, 1.5 − 0.5/x beyond (value 1 and slope 1/2 at x = 1 on both sides: C¹).
+    template <class T>
     static void virgin_shape(const Parameters& p, double x, double& f, double& dfdx) {
-        table_shape(p, x, f, dfdx);
-        if (p.size_term != 0.0) {
+        table_shape<T>(p, x, f, dfdx);
+        if constexpr (std::is_same_v<T, Table2>) {  // table 1 has no finite-sphere factor
             double h, dh;
             if (x <= 1.0) {
                 h = std::sqrt(x);
@@ -245,34 +243,36 @@ struct FemTable {
     }
 
     // The tabulated curve alone (Hertz below yield, the table, its tangent beyond).
+    template <class T>
     static void table_shape(const Parameters& p, double x, double& f, double& dfdx) {
-        const int nx = p.nx;
+        constexpr int nx = T::nx;
         if (x <= 1.0) {
             const double s = std::sqrt(x);
             f = x * s;
             dfdx = 1.5 * s;
             return;
         }
-        if (x >= p.x[nx - 1]) {  // tangent extrapolation beyond the FEM
-            f = p.f[nx - 1] + p.df[nx - 1] * (x - p.x[nx - 1]);
+        if (x >= T::x[nx - 1]) {  // tangent extrapolation beyond the FEM
+            f = p.f[nx - 1] + p.df[nx - 1] * (x - T::x[nx - 1]);
             dfdx = p.df[nx - 1];
             return;
         }
         // Knots uniform in ln x: the interval from the log, corrected for rounding against the stored knots.
         int k = static_cast<int>(std::log(x) * p.knots_per_log);
         k = std::clamp(k, 0, nx - 2);
-        if (x < p.x[k] && k > 0) --k;
-        if (x >= p.x[k + 1] && k < nx - 2) ++k;
-        const double h = p.x[k + 1] - p.x[k];
-        hermite((x - p.x[k]) / h, h, p.f[k], p.f[k + 1], p.df[k], p.df[k + 1], f, dfdx);
+        if (x < T::x[k] && k > 0) --k;
+        if (x >= T::x[k + 1] && k < nx - 2) ++k;
+        const double h = T::x[k + 1] - T::x[k];
+        hermite((x - T::x[k]) / h, h, p.f[k], p.f[k + 1], p.df[k], p.df[k + 1], f, dfdx);
     }
 
+    template <class T>
     static NormalResponse loading(const Parameters& p, double radius, double overlap) {
         const double yield_overlap = p.yield_ratio * radius;
         const double yield_force = p.yield_force_factor * radius * radius;
         const double x = overlap / yield_overlap;
         double f, dfdx;
-        virgin_shape(p, x, f, dfdx);
+        virgin_shape<T>(p, x, f, dfdx);
         NormalResponse r;
         r.force = yield_force * f;
         r.stiffness = yield_force / yield_overlap * dfdx;
@@ -282,25 +282,27 @@ struct FemTable {
     }
 
     // The x_m knot interval k and weight w (linear in ln x_m) of the unloading shape; beyond the last knot its shape.
+    template <class T>
     static void shape_weights(const Parameters& p, double xm, int& k, double& w) {
-        const int nxm = p.nxm;
-        if (xm >= p.xm[nxm - 1]) {
+        constexpr int nxm = T::nxm;
+        if (xm >= T::xm[nxm - 1]) {
             k = nxm - 2;
             w = 1.0;
             return;
         }
         k = 0;
-        while (k < nxm - 2 && xm >= p.xm[k + 1]) ++k;
-        w = std::clamp(std::log(xm / p.xm[k]) / std::log(p.xm[k + 1] / p.xm[k]), 0.0, 1.0);
+        while (k < nxm - 2 && xm >= T::xm[k + 1]) ++k;
+        w = std::clamp(std::log(xm / T::xm[k]) / p.log_xm_step[k], 0.0, 1.0);
     }
 
     // δ_res/δ_m of a yielded maximum at x_m = δ_m/δ_y > 1.
+    template <class T>
     static double residual_ratio(const Parameters& p, double xm) {
-        const int nxm = p.nxm;
-        if (xm >= p.xm[nxm - 1]) return 1.0 - (1.0 - p.rho[nxm - 1]) * std::pow(xm / p.xm[nxm - 1], -p.rho_beta);
+        constexpr int nxm = T::nxm;
+        if (xm >= T::xm[nxm - 1]) return 1.0 - (1.0 - p.rho[nxm - 1]) * std::pow(xm / T::xm[nxm - 1], -p.rho_beta);
         int k;
         double w;
-        shape_weights(p, xm, k, w);
+        shape_weights<T>(p, xm, k, w);
         return (1.0 - w) * p.rho[k] + w * p.rho[k + 1];
     }
 
@@ -319,27 +321,30 @@ struct FemTable {
                " <= 1e200, " + slot_names[2] + " <= " + slot_names[0] + ", and a force needs an overlap";
     }
 
-    static NormalResponse update(const Parameters& p, double radius, double overlap, State& s) {
+    // The update of one table: its knots are compile-time constants (as in 0.1.0, which had one table), so the
+    // knot searches unroll and their bounds fold; the blended values come from p.
+    template <class T>
+    static NormalResponse update_with(const Parameters& p, double radius, double overlap, State& s) {
         if (!(overlap > 0.0)) return NormalResponse{};  // separated: the state (δ_m, F_m, u_m) is kept
         if (overlap >= s[0]) {  // virgin curve: a new maximum (also re-loading past δ_m, which ends unloading mode)
-            const NormalResponse r = loading(p, radius, overlap);
+            const NormalResponse r = loading<T>(p, radius, overlap);
             s = State{overlap, r.force, 0.0};
             return r;
         }
         const double yield_overlap = p.yield_ratio * radius;
         if (s[2] == 0.0) {  // first step below the maximum
             // Below a maximum that never yielded the contact unloads along Hertz, i.e. the virgin curve itself.
-            if (s[0] <= yield_overlap) return loading(p, radius, overlap);
-            const double recovery = (1.0 - residual_ratio(p, s[0] / yield_overlap)) * s[0];
-            if (!(recovery > 0.0)) return loading(p, radius, overlap);  // δ_m underflowed: nothing to unload
+            if (s[0] <= yield_overlap) return loading<T>(p, radius, overlap);
+            const double recovery = (1.0 - residual_ratio<T>(p, s[0] / yield_overlap)) * s[0];
+            if (!(recovery > 0.0)) return loading<T>(p, radius, overlap);  // δ_m underflowed: nothing to unload
             s[2] = recovery;
         }
         const double r = 1.0 - (s[0] - overlap) / s[2];  // (δ − δ_res)/u_m, exactly 1 at δ_m
         if (!(r > 0.0)) return NormalResponse{};         // at or below the residual overlap: apart
         int k;
         double w;
-        shape_weights(p, s[0] / yield_overlap, k, w);
-        const int ns = p.ns;
+        shape_weights<T>(p, s[0] / yield_overlap, k, w);
+        constexpr int ns = T::ns;
         const double sr = std::sqrt(std::min(r, 1.0)), h = 1.0 / (ns - 1);
         const int q = std::min(static_cast<int>(sr * (ns - 1)), ns - 2);
         const double t = sr * (ns - 1) - q;
@@ -350,8 +355,8 @@ struct FemTable {
         NormalResponse out;
         out.force = s[1] * g;
         out.stiffness = s[1] * dg / (2.0 * sr * s[2]);  // dF/dδ = F_m g'(s) ds/dr dr/dδ, ds/dr = 1/(2s)
-        if (p.cap_unloading) {  // never above the virgin curve (table 2 near yield, where 1 + K h(x) lifts it)
-            const NormalResponse v = loading(p, radius, overlap);
+        if constexpr (std::is_same_v<T, Table2>) {  // never above the virgin curve (near yield 1 + K h(x) lifts it)
+            const NormalResponse v = loading<T>(p, radius, overlap);
             if (v.force < out.force) {
                 out.force = v.force;
                 out.stiffness = v.stiffness;
@@ -360,6 +365,9 @@ struct FemTable {
         out.contact_radius = out.stiffness / (2.0 * p.pair.effective_modulus);
         out.branch = Branch::unloading;
         return out;
+    }
+    static NormalResponse update(const Parameters& p, double radius, double overlap, State& s) {
+        return p.calibration == 1 ? update_with<Table1>(p, radius, overlap, s) : update_with<Table2>(p, radius, overlap, s);
     }
 };
 

@@ -399,7 +399,7 @@ struct Rathbone {
                           choose(unloading, T(branch_code(Branch::unloading)), T(branch_code(Branch::separated))));
         return r;
     }
-    static NormalResponse update(const Parameters& p, double radius, double overlap, State& s) {
+    EPC_SCALAR_INLINE static NormalResponse update(const Parameters& p, double radius, double overlap, State& s) {
         return to_response(update_lanes(p, radius, overlap, s));
     }
 };
