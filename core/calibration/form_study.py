@@ -414,6 +414,34 @@ def cross_validate(cases, variant):
     return rows
 
 
+CODE = dict(A=(True, True), Y=(True, False), V=(False, True), N=(False, False))
+BRANCH_KEYS = dict(load=LOAD_KEYS, res=RES_KEYS, unl=UNL_KEYS)
+BRANCH_MEASURE = dict(load='load_trend', res='residual', unl='shape')
+
+
+def masks_of(branch, code):
+    """Trend masks of one branch from a code of one letter per coefficient, in the order of the branch's keys:
+    A = a Y and a nu trend, Y = Y only, V = nu only, N = a constant (e.g. 'AYYAY' for a b d kappa g)."""
+    keys = BRANCH_KEYS[branch]
+    if len(code) != len(keys) or any(ch not in CODE for ch in code):
+        raise ValueError('trend code %r of branch %s: one of A, Y, V, N per coefficient %s' % (code, branch, keys))
+    return {k: CODE[ch] for k, ch in zip(keys, code)}
+
+
+def branch_study(cases, branch, codes, base=None):
+    """Leave-one-grid-case-out error of one branch's own measure (loading: against the trend; residual; unloading
+    shape with the FEM delta_res and F_max) for each trend code of that branch, the other branches as in `base`.
+    Returns [(code, worst, mean, per-case errors)]."""
+    out = []
+    for code in codes:
+        variant = dict(VARIANTS[base or FINAL])
+        variant[branch] = masks_of(branch, code)
+        rows = cross_validate(cases, variant)
+        v = [r[BRANCH_MEASURE[branch]] for r in rows]
+        out.append((code, max(v), float(np.mean(v)), {r['tag']: r[BRANCH_MEASURE[branch]] for r in rows}))
+    return out
+
+
 def table(rows, title):
     L = ['%s' % title, '',
          '| case | loading (trend) | loading (raw) | loading rms | elastic | residual | unloading shape | unloading | re-loading |',
@@ -461,9 +489,24 @@ def main():
     ap.add_argument('--variants', nargs='*', default=None)
     ap.add_argument('--final', action='store_true', help='also evaluate the held-out cases with the final fit')
     ap.add_argument('--out', default=None, help='write the tables (markdown) here')
+    ap.add_argument('--branch', choices=tuple(BRANCH_KEYS), default=None,
+                    help='cross-validate the trend codes of one branch only (--codes), the others as chosen')
+    ap.add_argument('--codes', nargs='*', default=None, help="trend codes of --branch, e.g. AYYAY (see masks_of)")
     a = ap.parse_args()
     grid = load_cases(a.data, ('fit',))
     print('grid cases:', [c['tag'] for c in grid])
+    if a.branch:
+        rows = branch_study(grid, a.branch, a.codes or [])
+        L = ['| %s variant | worst CV | mean CV | %s |' % (a.branch, ' | '.join(c['tag'] for c in grid)),
+             '|---|---|---|' + '---|' * len(grid)]
+        for code, worst, mean, per in sorted(rows, key=lambda r: r[1]):
+            L.append('| %s | %.2f%% | %.2f%% | %s |' % (' '.join(code), 100 * worst, 100 * mean,
+                                                         ' | '.join('%.2f%%' % (100 * per[c['tag']]) for c in grid)))
+        print('\n'.join(L))
+        if a.out:
+            with open(a.out, 'w') as f:
+                f.write('\n'.join(L) + '\n')
+        return
     out = []
     for name in (a.variants or list(VARIANTS)):
         rows = cross_validate(grid, VARIANTS[name])
