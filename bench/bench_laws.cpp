@@ -8,6 +8,7 @@
 // fractions of the bound. Only the force is asked for (no stiffness, contact radius or branch): what every DEM needs.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <optional>
@@ -120,6 +121,31 @@ int main(int argc, char** argv) {
                 })->Unit(benchmark::kMicrosecond);
         }
         laws.push_back(std::move(law));
+        // The same law with one parameter set (--epc_law_parameter), timed beside its default entries.
+        for (const auto& [name, value] : options.law_parameters) {
+            if (!has_parameter(entry.id, name)) continue;
+            char text[64];
+            std::snprintf(text, sizeof text, "%g", value);
+            const std::string label = entry.name + "@" + name + "=" + text;
+            LawPtr variant;
+            try {
+                variant = create_law(entry.id, {}, {{name, value}});
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "--epc_law_parameter=%s=%s: %s\n", name.c_str(), text, e.what());
+                return 2;
+            }
+            const epc_law* raw_variant = variant.get();
+            for (std::int64_t n : options.sizes) {
+                const std::string suffix = label + "/" + std::to_string(n);
+                benchmark::RegisterBenchmark(("batch/" + suffix).c_str(), [=](benchmark::State& st) {
+                    time_batch(st, label, raw_variant, n);
+                })->Unit(benchmark::kMicrosecond);
+                benchmark::RegisterBenchmark(("handle/" + suffix).c_str(), [=](benchmark::State& st) {
+                    time_handles(st, label, raw_variant, n);
+                })->Unit(benchmark::kMicrosecond);
+            }
+            laws.push_back(std::move(variant));
+        }
     }
     for (const auto& [name, traffic] : bounds) {
         const Traffic t = traffic;

@@ -20,7 +20,20 @@ std::vector<LawEntry> law_catalogue() {
     return laws;
 }
 
-LawPtr create_law(std::int32_t id, EffectChoice choice) {
+LawPtr create_law(std::int32_t id, EffectChoice choice) { return create_law(id, choice, {}); }
+
+bool has_parameter(std::int32_t id, const std::string& name) {
+    std::int32_t count = 0;
+    check(epc_law_parameter_count(id, &count), "epc_law_parameter_count");
+    for (std::int32_t k = 0; k < count; ++k) {
+        const char* declared = nullptr;
+        check(epc_law_parameter_name(id, k, &declared), "epc_law_parameter_name");
+        if (name == declared) return true;
+    }
+    return false;
+}
+
+LawPtr create_law(std::int32_t id, EffectChoice choice, const LawParameters& parameters) {
     epc_law_config config;
     check(epc_law_config_init_v2(&config), "epc_law_config_init_v2");
     config.law = id;
@@ -34,6 +47,8 @@ LawPtr create_law(std::int32_t id, EffectChoice choice) {
     config.rolling_friction = 0.05;
     // J/m², each surface; only with the adhesion effect (a surface energy without it is refused, not ignored)
     if (choice.effects & EPC_EFFECT_ADHESION) config.surface_energy = 0.5;
+    for (const auto& [name, value] : parameters)
+        check(epc_law_config_set_parameter(&config, name.c_str(), value), "epc_law_config_set_parameter(" + name + ")");
     epc_law* law = nullptr;
     check(epc_law_create(&config, &law), "epc_law_create(law " + std::to_string(id) + ", effects " +
                                              std::to_string(choice.effects) + ")");

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "epcontact/epcontact.h"
@@ -36,6 +37,13 @@ using LawPtr = std::unique_ptr<epc_law, LawDeleter>;
 // Effect parameters when selected: restitution 0.5, friction 0.3, rolling friction 0.05.
 // Throws std::runtime_error carrying epc_last_error() if the library refuses the combination.
 LawPtr create_law(std::int32_t id, EffectChoice effects = {});
+
+// The same with law parameters set by name (epc_law_config_set_parameter), e.g. {{"calibration", 1}}.
+using LawParameters = std::vector<std::pair<std::string, double>>;
+LawPtr create_law(std::int32_t id, EffectChoice effects, const LawParameters& parameters);
+
+// Whether law `id` declares a parameter called `name`.
+bool has_parameter(std::int32_t id, const std::string& name);
 
 // delta_y / R* of the benchmark material, from Thornton's scales: every law sees the same overlap history, given in
 // units of this yield overlap, whatever its own notion of yield.

@@ -10,7 +10,8 @@ namespace epc_bench {
 namespace {
 
 [[noreturn]] void usage(const std::string& argument, const char* why) {
-    std::fprintf(stderr, "%s: %s (expected --epc_sizes=N[,N...] with N >= 1, or --epc_history_mib=X with X > 0)\n",
+    std::fprintf(stderr, "%s: %s (expected --epc_sizes=N[,N...] with N >= 1, --epc_history_mib=X with X > 0, or "
+                 "--epc_law_parameter=NAME=VALUE)\n",
                  argument.c_str(), why);
     std::exit(2);
 }
@@ -43,6 +44,14 @@ Options parse_options(int& argc, char** argv, std::vector<std::int64_t> default_
             char* end = nullptr;
             options.history_mib = std::strtod(argument.c_str() + 18, &end);
             if (*end != '\0' || !(options.history_mib > 0.0)) usage(argument, "not a positive number");
+        } else if (argument.rfind("--epc_law_parameter=", 0) == 0) {
+            const std::string item = argument.substr(20);
+            const std::size_t eq = item.find('=');
+            char* end = nullptr;
+            const double value = eq == std::string::npos ? 0.0 : std::strtod(item.c_str() + eq + 1, &end);
+            if (eq == std::string::npos || eq == 0 || end == item.c_str() + eq + 1 || *end != '\0')
+                usage(argument, "not NAME=VALUE");
+            options.law_parameters.emplace_back(item.substr(0, eq), value);
         } else if (argument.rfind("--epc_", 0) == 0) {
             usage(argument, "unknown option");
         } else {
