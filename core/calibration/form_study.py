@@ -196,9 +196,21 @@ def fit_loading(cases, masks, x0=None):
     layout, n = _pack(masks)
     data = [(c['props'], *loading_points(c)) for c in cases]
     start = dict(a=1.4, b=0.2, d=0.0, kappa=0.5, g=0.0)
+    d_idx = layout['d']
+    half = 0.5 * (NU_MAX - NU_MIN)
+
+    def unpack(v):
+        """With a nu trend on d, its free parameters are d at Y = 0 and the two nu edges of the box (and d_Y):
+        bounded >= 0 like d0 and d_Y, they keep d >= 0 over the whole clamped box, d being linear in Y and nu."""
+        C = _unpack(layout, v)
+        if d_idx[2] is not None:
+            lo, hi = v[d_idx[0]], v[d_idx[2]]
+            C['d'][0] = 0.5 * (lo + hi) - (0.5 * (NU_MIN + NU_MAX) - 0.3) * (hi - lo) / (2 * half)
+            C['d'][2] = (hi - lo) / (2 * half)
+        return C
 
     def res(v):
-        C = _unpack(layout, v)
+        C = unpack(v)
         out = []
         for pr, x, f in data:
             p = {k: coefficient(C, k, pr['Y'], pr['nu']) for k in LOAD_KEYS}
@@ -208,14 +220,15 @@ def fit_loading(cases, masks, x0=None):
     v0 = np.zeros(n)
     for k, idx in layout.items():
         v0[idx[0]] = start[k]
-    # d >= 0 at every Y >= 0 (d0, d_Y >= 0): with d < 0 the denominator would vanish at a large overlap
+    # d >= 0 at every Y >= 0 (d0 or d at both nu edges, and d_Y >= 0): with d < 0 the denominator would vanish at a
+    # large overlap
     lower = np.full(n, -np.inf)
-    for i in layout['d'][:2]:
+    for i in layout['d']:
         if i is not None:
             lower[i] = 0.0
             v0[i] = max(v0[i], 1e-6)
     r = least_squares(res, v0 if x0 is None else x0, bounds=(lower, np.full(n, np.inf)))
-    return _unpack(layout, r.x)
+    return unpack(r.x)
 
 
 def unloadings(c):
@@ -345,8 +358,9 @@ def checks(C, ratios=(25.0, 30.0, 60.0, 100.0, 300.0, 1000.0, 3000.0, 1e4)):
                 bad.append('coefficients at E/sy %g nu %g: %s' % (ratio, nu, p))
             x = np.geomspace(1e-3, 1.0 / eps, 4000)
             f = virgin(p, x)
-            if not (np.all(np.isfinite(f)) and np.all(np.diff(f) > 0)):
-                bad.append('virgin curve not rising at E/sy %g nu %g' % (ratio, nu))
+            if not (np.all(np.isfinite(f)) and np.all(f > 0) and np.all(np.diff(f) > 0)):
+                bad.append('virgin curve not positive and rising at E/sy %g nu %g' % (ratio, nu))
+                continue
             tau = W_MAX / (1 + W_MAX)
             for xm in np.geomspace(1.0001, 1.0 / eps, 60):
                 rho, w = turning(p, xm)
