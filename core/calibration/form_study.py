@@ -480,10 +480,11 @@ VARIANTS = {
                  res=dict(c=ALL, p=NONE, n=NONE, k=NONE),
                  unl=dict(w_inf=ALL, q=NONE, k_w=NONE)),
     # the choice: each branch's trend set is the one of least worst-case CV error of that branch (loading trend,
-    # residual, unloading shape) among those tried (the table in core/calibration/README.md)
-    'chosen': dict(load=dict(a=ALL, b=ONLY_Y, d=ONLY_Y, kappa=ALL, g=ONLY_Y),
+    # residual, unloading shape) among those tried (--branch; the table in core/calibration/README.md) whose fit to
+    # all grid cases passes checks()
+    'chosen': dict(load=dict(a=ALL, b=ALL, d=ONLY_Y, kappa=ALL, g=NONE),
                    res=dict(c=ALL, p=NONE, n=NONE, k=ONLY_Y),
-                   unl=dict(w_inf=ONLY_NU, q=NONE, k_w=ONLY_Y)),
+                   unl=dict(w_inf=ALL, q=NONE, k_w=NONE)),
     'mid': dict(load=dict(a=ALL, b=ALL, d=ONLY_Y, kappa=ONLY_NU, g=NONE),
                 res=dict(c=ALL, p=NONE, n=NONE, k=ONLY_Y),
                 unl=dict(w_inf=ALL, q=NONE, k_w=ONLY_Y)),

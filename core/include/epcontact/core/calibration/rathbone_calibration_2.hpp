@@ -2,7 +2,7 @@
 // Calibration set 2 of the rathbone law: OUR fit to CalculiX FEM of a whole elastic-perfectly plastic
 // hemisphere on a rigid flat, finite strain, delta = approach of the centre (core/calibration/fem_hemisphere).
 // NOT the constants of Rathbone et al. (2015).
-// Provenance: fit 2026-12-17 on the grid cases r100_nu15, r100_nu30, r3000_nu30, r300_nu30, r30_nu15, r30_nu30, r30_nu45 (fem_hemisphere, ccx 2.20), form and trends 'chosen' of form_study.py
+// Provenance: fit 2026-12-24 on the grid cases r100_nu15, r100_nu30, r100_nu45, r3000_nu30, r300_nu30, r300_nu45, r30_nu15, r30_nu30, r30_nu45 (fem_hemisphere, ccx 2.20), form and trends 'chosen' of form_study.py
 // Coefficient P = P_C0 + P_CY Y + P_CNU (nu - 0.3), Y = 10 sqrt(eps), eps = delta_y/R of the sphere on a flat,
 // evaluated with Y clamped to [0, Y_MAX] and nu to [NU_MIN, NU_MAX]. x = delta/delta_y, s = sqrt x,
 // t = max(s - 1, 0), Q = sqrt(eps min(x, RATIO_HOLD/eps)):
@@ -22,41 +22,41 @@ inline constexpr double RATHBONE2_RATIO_HOLD = 0.14999999999999999;
 inline constexpr double RATHBONE2_X_HOLD_MAX = 225;
 inline constexpr double RATHBONE2_RHO_MAX = 0.94999999999999996;
 inline constexpr double RATHBONE2_W_MAX = 0.5;
-inline constexpr double RATHBONE2_LOAD_A_C0 = 1.6308442517279242;
-inline constexpr double RATHBONE2_LOAD_A_CY = -1.3405928481171645;
-inline constexpr double RATHBONE2_LOAD_A_CNU = -0.97178195862621153;
-inline constexpr double RATHBONE2_LOAD_B_C0 = 0.23598645138660068;
-inline constexpr double RATHBONE2_LOAD_B_CY = -0.13458203532115748;
-inline constexpr double RATHBONE2_LOAD_B_CNU = 0;
-inline constexpr double RATHBONE2_LOAD_D_C0 = 2.5898686315723874e-20;
-inline constexpr double RATHBONE2_LOAD_D_CY = 0.0039025144270037359;
+inline constexpr double RATHBONE2_LOAD_A_C0 = 1.9870907694068731;
+inline constexpr double RATHBONE2_LOAD_A_CY = -0.27548316102416837;
+inline constexpr double RATHBONE2_LOAD_A_CNU = -3.1720583987161963;
+inline constexpr double RATHBONE2_LOAD_B_C0 = 0.27835488673129533;
+inline constexpr double RATHBONE2_LOAD_B_CY = -0.084179671942435072;
+inline constexpr double RATHBONE2_LOAD_B_CNU = -0.34633249222068346;
+inline constexpr double RATHBONE2_LOAD_D_C0 = 1.0290165779268804e-23;
+inline constexpr double RATHBONE2_LOAD_D_CY = 0.037949958727682795;
 inline constexpr double RATHBONE2_LOAD_D_CNU = 0;
-inline constexpr double RATHBONE2_LOAD_KAPPA_C0 = 0.27572894538676024;
-inline constexpr double RATHBONE2_LOAD_KAPPA_CY = 0.14239697643863808;
-inline constexpr double RATHBONE2_LOAD_KAPPA_CNU = 0.10928417243729578;
-inline constexpr double RATHBONE2_LOAD_G_C0 = 10.59695324688265;
-inline constexpr double RATHBONE2_LOAD_G_CY = -11.252099320032171;
+inline constexpr double RATHBONE2_LOAD_KAPPA_C0 = 0.32802220512207719;
+inline constexpr double RATHBONE2_LOAD_KAPPA_CY = 0.13630202591489163;
+inline constexpr double RATHBONE2_LOAD_KAPPA_CNU = -0.49384474420507463;
+inline constexpr double RATHBONE2_LOAD_G_C0 = 3.6565357502692071;
+inline constexpr double RATHBONE2_LOAD_G_CY = 0;
 inline constexpr double RATHBONE2_LOAD_G_CNU = 0;
-inline constexpr double RATHBONE2_RES_C_C0 = 1.04384662595403;
-inline constexpr double RATHBONE2_RES_C_CY = 0.21666005035653788;
-inline constexpr double RATHBONE2_RES_C_CNU = 0.24203556821960973;
-inline constexpr double RATHBONE2_RES_P_C0 = 0.356982066248755;
+inline constexpr double RATHBONE2_RES_C_C0 = 1.0330114266979307;
+inline constexpr double RATHBONE2_RES_C_CY = 0.2098556713488629;
+inline constexpr double RATHBONE2_RES_C_CNU = 0.2026001802652998;
+inline constexpr double RATHBONE2_RES_P_C0 = 0.36214230548248844;
 inline constexpr double RATHBONE2_RES_P_CY = 0;
 inline constexpr double RATHBONE2_RES_P_CNU = 0;
-inline constexpr double RATHBONE2_RES_N_C0 = 1.7216535099868553;
+inline constexpr double RATHBONE2_RES_N_C0 = 1.7278969479392317;
 inline constexpr double RATHBONE2_RES_N_CY = 0;
 inline constexpr double RATHBONE2_RES_N_CNU = 0;
-inline constexpr double RATHBONE2_RES_K_C0 = 0.63626146088137636;
-inline constexpr double RATHBONE2_RES_K_CY = 0.66602575336224568;
+inline constexpr double RATHBONE2_RES_K_C0 = 0.50160450443413773;
+inline constexpr double RATHBONE2_RES_K_CY = 0.87124118536350337;
 inline constexpr double RATHBONE2_RES_K_CNU = 0;
-inline constexpr double RATHBONE2_UNL_W_INF_C0 = 0.66975613429613801;
-inline constexpr double RATHBONE2_UNL_W_INF_CY = 0;
-inline constexpr double RATHBONE2_UNL_W_INF_CNU = 0.08225275081240771;
-inline constexpr double RATHBONE2_UNL_Q_C0 = 0.43421198555288854;
+inline constexpr double RATHBONE2_UNL_W_INF_C0 = 0.51798242173826869;
+inline constexpr double RATHBONE2_UNL_W_INF_CY = 0.24097686642608587;
+inline constexpr double RATHBONE2_UNL_W_INF_CNU = -0.001648086804450637;
+inline constexpr double RATHBONE2_UNL_Q_C0 = 0.58559566873649294;
 inline constexpr double RATHBONE2_UNL_Q_CY = 0;
 inline constexpr double RATHBONE2_UNL_Q_CNU = 0;
-inline constexpr double RATHBONE2_UNL_K_W_C0 = 3.0690268387324249;
-inline constexpr double RATHBONE2_UNL_K_W_CY = -2.5418206021557173;
+inline constexpr double RATHBONE2_UNL_K_W_C0 = 1.954378051432329;
+inline constexpr double RATHBONE2_UNL_K_W_CY = 0;
 inline constexpr double RATHBONE2_UNL_K_W_CNU = 0;
 
 }  // namespace epcontact::calibration
