@@ -191,25 +191,28 @@ void check(const Bounds& b, const char* role) {
 }  // namespace
 
 // The held-out cases. The targets were loading <= 1.5 % against the trend (<= 2 % raw), residual overlap <= 2 %,
-// unloading and re-loading <= 1.5 % of F_max; they are MISSED (core/calibration/README.md, "Calibration 2"): these
-// bounds are what the one evaluation of the final constants gave (form_study.py --final), with a small margin, so
-// that a change that makes the law worse on data it never saw fails here. r150_nu35 reaches 422 δ_y, twice the
-// grid's largest x: its last unloading (beyond the law's hold at 225 δ_y) is off by 31 % of F_max, its loading by
-// 5.6 % there; up to 150 δ_y it is within 2 % (loading), 0.6 % (residual), 2.6 % (unloading).
-TEST(RathboneHemisphereHeldOut, E60Nu022) { check({"r60_nu22.csv", 0.030, 0.038, 0.025, 0.032, 0.031}, "holdout"); }
-TEST(RathboneHemisphereHeldOut, E150Nu035) { check({"r150_nu35.csv", 0.060, 0.075, 0.060, 0.33, 0.029}, "holdout"); }
+// unloading and re-loading <= 1.5 % of F_max (core/calibration/README.md, "Calibration 2"): r60_nu22 meets them but
+// for its residual overlap (2.3 %); r150_nu35 misses them. These bounds are what the evaluation of the final constants
+// (fitted to the nine grid cases) gave (form_study.py --final), plus 10 % and 0.2 points, so that a change that makes
+// the law worse on data it never saw fails here. r150_nu35 reaches 422 δ_y, twice the grid's largest x: its last
+// unloading (beyond the law's hold at 225 δ_y) is off by 34 % of F_max, its loading by 3.2 % there; up to 150 δ_y
+// it is within 0.7 % (loading), 0.5 % (residual), 2.2 % (unloading).
+TEST(RathboneHemisphereHeldOut, E60Nu022) { check({"r60_nu22.csv", 0.007, 0.020, 0.028, 0.018, 0.018}, "holdout"); }
+TEST(RathboneHemisphereHeldOut, E150Nu035) { check({"r150_nu35.csv", 0.038, 0.052, 0.072, 0.375, 0.027}, "holdout"); }
 
 // The fitted cases: what the fit achieves on its own data (fem_hemisphere/fit_report.md) plus 15 % and 0.2 points;
 // a regression guard.
 TEST(RathboneHemisphereGrid, FittedCases) {
     const Bounds grid[] = {
-        {"r100_nu15.csv", 0.016, 0.025, 0.019, 0.038, 0.037},
-        {"r100_nu30.csv", 0.017, 0.038, 0.023, 0.078, 0.025},
-        {"r3000_nu30.csv", 0.023, 0.031, 0.014, 0.032, 0.018},
-        {"r300_nu30.csv", 0.007, 0.025, 0.009, 0.017, 0.016},
-        {"r30_nu15.csv", 0.006, 0.013, 0.033, 0.007, 0.006},
-        {"r30_nu30.csv", 0.01, 0.014, 0.02, 0.011, 0.012},
-        {"r30_nu45.csv", 0.01, 0.015, 0.018, 0.013, 0.008},
+        {"r100_nu15.csv", 0.018, 0.033, 0.027, 0.057, 0.056},
+        {"r100_nu30.csv", 0.027, 0.042, 0.016, 0.039, 0.039},
+        {"r100_nu45.csv", 0.016, 0.028, 0.031, 0.136, 0.012},
+        {"r3000_nu30.csv", 0.014, 0.030, 0.012, 0.022, 0.019},
+        {"r300_nu30.csv", 0.025, 0.034, 0.008, 0.034, 0.013},
+        {"r300_nu45.csv", 0.022, 0.033, 0.014, 0.031, 0.014},
+        {"r30_nu15.csv", 0.019, 0.021, 0.039, 0.024, 0.013},
+        {"r30_nu30.csv", 0.017, 0.021, 0.020, 0.021, 0.011},
+        {"r30_nu45.csv", 0.013, 0.018, 0.019, 0.016, 0.011},
     };
     for (const Bounds& b : grid) check(b, "fit");
 }
