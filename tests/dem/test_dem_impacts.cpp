@@ -40,13 +40,13 @@
 // on a branch enclosing ≈ 0.43 F_m u_m moves W_unl by ≈ s/0.43.
 //  * fem_data, calibration 1 (loading ≤ 2.5 % raw, residual ≤ 0.8 %, unloading shape ≤ 1.9 % of F_max): δ_max within
 //    2.5 % (≤ 1.1 % expected), e within 4 % (residual 0.8 % at ρ ≈ 0.72 → 2 % in W_unl → 1 % in e; shape ≈ 2 % in e).
-//  * fem_hemisphere, calibration 0 = 2, up to 150 δ_y (loading ≤ 2.7 % of the trend and 3.5 % raw at r60_nu22, ≤ 2.0 %
-//    of the trend at r150_nu35 to 150 δ_y; residual ≤ 1.95 % at ρ = 0.26 (5 δ_y), ≤ 0.82 % at ρ = 0.53–0.81;
-//    unloading shape ≤ 1.55 % of F_max): δ_max within 2.5 % (≤ 1.6 % expected), e within 4 % (residual ≤ 0.35 %
-//    at 5 δ_y, ≤ 1.8 % at 150 δ_y (0.56 % × 4.3) in e; shape ≤ 1.8 % in e).
+//  * fem_hemisphere, calibration 0 = 2, up to 150 δ_y (loading ≤ 0.4 % of the trend and 1.6 % raw at r60_nu22, ≤ 0.7 %
+//    of the trend and 1.7 % raw at r150_nu35 to 150 δ_y; residual ≤ 2.3 % at ρ = 0.26 (5 δ_y), ≤ 0.96 % at
+//    ρ = 0.53–0.81; unloading shape ≤ 1.8 % of F_max): δ_max within 2.5 % (≤ 0.8 % expected), e within 4 % (residual
+//    ≤ 0.4 % at 5 δ_y, ≤ 0.7 % at 150 δ_y (0.31 % × 4.3) in e; shape ≤ 2.1 % in e).
 //  * Impacts beyond the fitted range (a maximum above the largest fit-case maximum, 100 δ_y for fem_data, 203 δ_y for
 //    fem_hemisphere: r150_nu35's last cycle at 422 δ_y) are an extrapolation of the law: its documented errors there
-//    (residual −5.3 % at ρ = 0.91, i.e. × 10.6 in W_unl, loading +5.4 %) put e up to ≈ 30 % off and δ_max ≈ 2.5 %
+//    (residual −6.35 % at ρ = 0.91, i.e. × 10.6 in W_unl, loading +2.7 %) put e up to ≈ 35 % off and δ_max ≈ 1 %
 //    off. Asserted there: δ_max within 5 %, e within 40 %, and everything that does not depend on the law's
 //    accuracy (energy balance, Thornton's closed form, symmetry, re-loading retracing the previous unloading).
 // Run time: a few seconds (≈ 4000 steps per contact, dt = t_Hertz/4000 at the fastest impact of a sequence).
@@ -101,10 +101,10 @@ struct Reference {
 };
 
 // Re-loading shape: fem_data — the 2 % re-loading bound of tests/laws/test_rathbone.cpp (held-out measured ≤ 1.43 %);
-// fem_hemisphere — 3.2 %, the larger held-out re-loading bound of tests/laws/test_rathbone_hemisphere.cpp (3.1 % / 2.9 %;
-// README: measured 2.7 % / 2.5 %, which includes the loading error at δ_max that a shape comparison divides out).
+// fem_hemisphere — 2.7 %, the larger held-out re-loading bound of tests/laws/test_rathbone_hemisphere.cpp (1.8 % / 2.7 %;
+// README: measured 1.4 % / 2.2 %, which includes the loading error at δ_max that a shape comparison divides out).
 const Reference kHemisphere{EPC_FEM_HEMISPHERE_DIR, "fem_hemisphere, calibration 0", {"r60_nu22.csv", "r150_nu35.csv"},
-                            0.0, 203.0, 0.025, 0.04, 0.032, 0.05, 0.40};
+                            0.0, 203.0, 0.025, 0.04, 0.027, 0.05, 0.40};
 const Reference kFemData{EPC_FEM_DATA_DIR, "fem_data, calibration 1", {"r200_nu30.csv", "r300_nu25.csv"},
                          1.0, 100.0, 0.025, 0.04, 0.02, 0.05, 0.40};
 
