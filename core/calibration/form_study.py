@@ -196,9 +196,21 @@ def fit_loading(cases, masks, x0=None):
     layout, n = _pack(masks)
     data = [(c['props'], *loading_points(c)) for c in cases]
     start = dict(a=1.4, b=0.2, d=0.0, kappa=0.5, g=0.0)
+    d_idx = layout['d']
+    half = 0.5 * (NU_MAX - NU_MIN)
+
+    def unpack(v):
+        """With a nu trend on d, its free parameters are d at Y = 0 and the two nu edges of the box (and d_Y):
+        bounded >= 0 like d0 and d_Y, they keep d >= 0 over the whole clamped box, d being linear in Y and nu."""
+        C = _unpack(layout, v)
+        if d_idx[2] is not None:
+            lo, hi = v[d_idx[0]], v[d_idx[2]]
+            C['d'][0] = 0.5 * (lo + hi) - (0.5 * (NU_MIN + NU_MAX) - 0.3) * (hi - lo) / (2 * half)
+            C['d'][2] = (hi - lo) / (2 * half)
+        return C
 
     def res(v):
-        C = _unpack(layout, v)
+        C = unpack(v)
         out = []
         for pr, x, f in data:
             p = {k: coefficient(C, k, pr['Y'], pr['nu']) for k in LOAD_KEYS}
@@ -208,14 +220,15 @@ def fit_loading(cases, masks, x0=None):
     v0 = np.zeros(n)
     for k, idx in layout.items():
         v0[idx[0]] = start[k]
-    # d >= 0 at every Y >= 0 (d0, d_Y >= 0): with d < 0 the denominator would vanish at a large overlap
+    # d >= 0 at every Y >= 0 (d0 or d at both nu edges, and d_Y >= 0): with d < 0 the denominator would vanish at a
+    # large overlap
     lower = np.full(n, -np.inf)
-    for i in layout['d'][:2]:
+    for i in layout['d']:
         if i is not None:
             lower[i] = 0.0
             v0[i] = max(v0[i], 1e-6)
     r = least_squares(res, v0 if x0 is None else x0, bounds=(lower, np.full(n, np.inf)))
-    return _unpack(layout, r.x)
+    return unpack(r.x)
 
 
 def unloadings(c):
@@ -345,8 +358,9 @@ def checks(C, ratios=(25.0, 30.0, 60.0, 100.0, 300.0, 1000.0, 3000.0, 1e4)):
                 bad.append('coefficients at E/sy %g nu %g: %s' % (ratio, nu, p))
             x = np.geomspace(1e-3, 1.0 / eps, 4000)
             f = virgin(p, x)
-            if not (np.all(np.isfinite(f)) and np.all(np.diff(f) > 0)):
-                bad.append('virgin curve not rising at E/sy %g nu %g' % (ratio, nu))
+            if not (np.all(np.isfinite(f)) and np.all(f > 0) and np.all(np.diff(f) > 0)):
+                bad.append('virgin curve not positive and rising at E/sy %g nu %g' % (ratio, nu))
+                continue
             tau = W_MAX / (1 + W_MAX)
             for xm in np.geomspace(1.0001, 1.0 / eps, 60):
                 rho, w = turning(p, xm)
@@ -414,6 +428,34 @@ def cross_validate(cases, variant):
     return rows
 
 
+CODE = dict(A=(True, True), Y=(True, False), V=(False, True), N=(False, False))
+BRANCH_KEYS = dict(load=LOAD_KEYS, res=RES_KEYS, unl=UNL_KEYS)
+BRANCH_MEASURE = dict(load='load_trend', res='residual', unl='shape')
+
+
+def masks_of(branch, code):
+    """Trend masks of one branch from a code of one letter per coefficient, in the order of the branch's keys:
+    A = a Y and a nu trend, Y = Y only, V = nu only, N = a constant (e.g. 'AYYAY' for a b d kappa g)."""
+    keys = BRANCH_KEYS[branch]
+    if len(code) != len(keys) or any(ch not in CODE for ch in code):
+        raise ValueError('trend code %r of branch %s: one of A, Y, V, N per coefficient %s' % (code, branch, keys))
+    return {k: CODE[ch] for k, ch in zip(keys, code)}
+
+
+def branch_study(cases, branch, codes, base=None):
+    """Leave-one-grid-case-out error of one branch's own measure (loading: against the trend; residual; unloading
+    shape with the FEM delta_res and F_max) for each trend code of that branch, the other branches as in `base`.
+    Returns [(code, worst, mean, per-case errors)]."""
+    out = []
+    for code in codes:
+        variant = dict(VARIANTS[base or FINAL])
+        variant[branch] = masks_of(branch, code)
+        rows = cross_validate(cases, variant)
+        v = [r[BRANCH_MEASURE[branch]] for r in rows]
+        out.append((code, max(v), float(np.mean(v)), {r['tag']: r[BRANCH_MEASURE[branch]] for r in rows}))
+    return out
+
+
 def table(rows, title):
     L = ['%s' % title, '',
          '| case | loading (trend) | loading (raw) | loading rms | elastic | residual | unloading shape | unloading | re-loading |',
@@ -438,10 +480,11 @@ VARIANTS = {
                  res=dict(c=ALL, p=NONE, n=NONE, k=NONE),
                  unl=dict(w_inf=ALL, q=NONE, k_w=NONE)),
     # the choice: each branch's trend set is the one of least worst-case CV error of that branch (loading trend,
-    # residual, unloading shape) among those tried (the table in core/calibration/README.md)
-    'chosen': dict(load=dict(a=ALL, b=ONLY_Y, d=ONLY_Y, kappa=ALL, g=ONLY_Y),
+    # residual, unloading shape) among those tried (--branch; the table in core/calibration/README.md) whose fit to
+    # all grid cases passes checks()
+    'chosen': dict(load=dict(a=ALL, b=ALL, d=ONLY_Y, kappa=ALL, g=NONE),
                    res=dict(c=ALL, p=NONE, n=NONE, k=ONLY_Y),
-                   unl=dict(w_inf=ONLY_NU, q=NONE, k_w=ONLY_Y)),
+                   unl=dict(w_inf=ALL, q=NONE, k_w=NONE)),
     'mid': dict(load=dict(a=ALL, b=ALL, d=ONLY_Y, kappa=ONLY_NU, g=NONE),
                 res=dict(c=ALL, p=NONE, n=NONE, k=ONLY_Y),
                 unl=dict(w_inf=ALL, q=NONE, k_w=ONLY_Y)),
@@ -461,9 +504,24 @@ def main():
     ap.add_argument('--variants', nargs='*', default=None)
     ap.add_argument('--final', action='store_true', help='also evaluate the held-out cases with the final fit')
     ap.add_argument('--out', default=None, help='write the tables (markdown) here')
+    ap.add_argument('--branch', choices=tuple(BRANCH_KEYS), default=None,
+                    help='cross-validate the trend codes of one branch only (--codes), the others as chosen')
+    ap.add_argument('--codes', nargs='*', default=None, help="trend codes of --branch, e.g. AYYAY (see masks_of)")
     a = ap.parse_args()
     grid = load_cases(a.data, ('fit',))
     print('grid cases:', [c['tag'] for c in grid])
+    if a.branch:
+        rows = branch_study(grid, a.branch, a.codes or [])
+        L = ['| %s variant | worst CV | mean CV | %s |' % (a.branch, ' | '.join(c['tag'] for c in grid)),
+             '|---|---|---|' + '---|' * len(grid)]
+        for code, worst, mean, per in sorted(rows, key=lambda r: r[1]):
+            L.append('| %s | %.2f%% | %.2f%% | %s |' % (' '.join(code), 100 * worst, 100 * mean,
+                                                         ' | '.join('%.2f%%' % (100 * per[c['tag']]) for c in grid)))
+        print('\n'.join(L))
+        if a.out:
+            with open(a.out, 'w') as f:
+                f.write('\n'.join(L) + '\n')
+        return
     out = []
     for name in (a.variants or list(VARIANTS)):
         rows = cross_validate(grid, VARIANTS[name])
