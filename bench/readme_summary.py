@@ -36,13 +36,18 @@ def summary(laws, agg, rows, context, holdout, tolerance_text, size, state_bytes
     return "\n".join(lines + ["", tolerance_text])
 
 
-def update(readme_path, text):
-    """Replaces what is between the markers; returns False (README untouched) when they are missing."""
+def replace_between(readme_path, begin, end, text):
+    """Replaces what is between the markers begin and end; returns False (README untouched) when they are missing."""
     with open(readme_path) as f:
         content = f.read()
-    pattern = re.compile(re.escape(BEGIN) + r".*?" + re.escape(END), re.S)
+    pattern = re.compile(re.escape(begin) + r".*?" + re.escape(end), re.S)
     if not pattern.search(content):
         return False
     with open(readme_path, "w") as f:
-        f.write(pattern.sub(lambda _: BEGIN + "\n" + text + "\n" + END, content))
+        f.write(pattern.sub(lambda _: begin + "\n" + text + "\n" + end, content))
     return True
+
+
+def update(readme_path, text):
+    """The accuracy-versus-cost table between its markers (replace_between)."""
+    return replace_between(readme_path, BEGIN, END, text)
