@@ -192,12 +192,15 @@ void check(const Bounds& b, const char* role) {
 
 // The held-out cases. The targets were loading <= 1.5 % against the trend (<= 2 % raw), residual overlap <= 2 %,
 // unloading and re-loading <= 1.5 % of F_max (core/calibration/README.md, "Calibration 2"): r60_nu22 meets them but
-// for its residual overlap (2.3 %); r150_nu35 misses them. These bounds are what the evaluation of the final constants
+// for its residual overlap (2.3 %); r150_nu35 misses them; r500_nu30 (computed after the fit, looked at once, with
+// these constants) meets them for its residual overlap (0.4 %) and re-loading (0.9 %), not for its loading (1.7 %
+// against the trend, 2.5 % raw) and unloading (2.5 %). These bounds are what the evaluation of the final constants
 // (fitted to the nine grid cases) gave (form_study.py --final), plus 10 % and 0.2 points, so that a change that makes
 // the law worse on data it never saw fails here. r150_nu35 reaches 422 δ_y, twice the grid's largest x: its last
 // unloading (beyond the law's hold at 225 δ_y) is off by 34 % of F_max, its loading by 3.2 % there; up to 150 δ_y
 // it is within 0.7 % (loading), 0.5 % (residual), 2.2 % (unloading).
 TEST(RathboneHemisphereHeldOut, E60Nu022) { check({"r60_nu22.csv", 0.007, 0.020, 0.028, 0.018, 0.018}, "holdout"); }
+TEST(RathboneHemisphereHeldOut, E500Nu030) { check({"r500_nu30.csv", 0.0206, 0.0295, 0.0065, 0.0295, 0.0119}, "holdout"); }
 TEST(RathboneHemisphereHeldOut, E150Nu035) { check({"r150_nu35.csv", 0.038, 0.052, 0.072, 0.375, 0.027}, "holdout"); }
 
 // The fitted cases: what the fit achieves on its own data (fem_hemisphere/fit_report.md) plus 15 % and 0.2 points;
