@@ -66,9 +66,9 @@ std::vector<double> edges_over_dy(double radius_over_dy) {
     return x;
 }
 
-}  // namespace
-
-TEST(BeyondTheGrid, LoadUnloadTo03RCreatesNoEnergyAndGivesFiniteForces) {
+// Runs body(law, at) for both laws at calibrations 0 and 1 on every material; `at` names the case.
+template <class Body>
+void for_each_law_and_material(Body&& body) {
     for (int32_t id : {EPC_LAW_RATHBONE, EPC_LAW_FEM_TABLE})
         for (double calibration : {0.0, 1.0})
             for (const Material& m : kMaterials) {
@@ -76,19 +76,27 @@ TEST(BeyondTheGrid, LoadUnloadTo03RCreatesNoEnergyAndGivesFiniteForces) {
                                        " calibration " + std::to_string(int(calibration)) + ", " + m.name;
                 auto law = lawref::make_law(id, lawref::Pair{{m.E, m.nu, m.sy}, true, {0, 0, 0}}, {calibration});
                 ASSERT_NE(law, nullptr) << at;
-                ASSERT_GE(lawref::scales(law.get(), kRadius).max_overlap, kTop * kRadius) << at;
-                // One cycle 0 → 0.3 R → 0, and one with a nested cycle past the grid: 0 → 0.15 R → 0.05 R → 0.3 R
-                // → 0.2 R → 0.3 R → 0.
-                for (const std::vector<double>& path :
-                     {std::vector<double>{0, kTop, 0}, std::vector<double>{0, 0.15, 0.05, kTop, 0.2, kTop, 0}}) {
-                    const auto [work, loading] = cycle_work(law.get(), path, at);
-                    ASSERT_TRUE(std::isfinite(work)) << at;
-                    EXPECT_GT(loading, 0.0) << at;
-                    // Closed cycle: the work returned on unloading is at most the work put in on loading (the
-                    // trapezoid's own error, ≈ (Δδ)² F''/12 per step, is below 1e-9 of it).
-                    EXPECT_GE(work, -1e-6 * loading) << at << ", " << path.size() - 1 << " legs: energy created";
-                }
+                body(law.get(), at);
             }
+}
+
+}  // namespace
+
+TEST(BeyondTheGrid, LoadUnloadTo03RCreatesNoEnergyAndGivesFiniteForces) {
+    for_each_law_and_material([](const epc_law* law, const std::string& at) {
+        ASSERT_GE(lawref::scales(law, kRadius).max_overlap, kTop * kRadius) << at;
+        // One cycle 0 → 0.3 R → 0, and one with a nested cycle past the grid: 0 → 0.15 R → 0.05 R → 0.3 R
+        // → 0.2 R → 0.3 R → 0.
+        for (const std::vector<double>& path :
+             {std::vector<double>{0, kTop, 0}, std::vector<double>{0, 0.15, 0.05, kTop, 0.2, kTop, 0}}) {
+            const auto [work, loading] = cycle_work(law, path, at);
+            ASSERT_TRUE(std::isfinite(work)) << at;
+            EXPECT_GT(loading, 0.0) << at;
+            // Closed cycle: the work returned on unloading is at most the work put in on loading (the
+            // trapezoid's own error, ≈ (Δδ)² F''/12 per step, is below 1e-9 of it).
+            EXPECT_GE(work, -1e-6 * loading) << at << ", " << path.size() - 1 << " legs: energy created";
+        }
+    });
 }
 
 TEST(BeyondTheGrid, ForceIsContinuousAtTheGridEdges) {
@@ -96,39 +104,33 @@ TEST(BeyondTheGrid, ForceIsContinuousAtTheGridEdges) {
     // the edge (edge − h → edge + h) is at most a few times the difference over the equal interval just below it
     // (edge − 3h → edge − h); a kink (allowed) changes the slope by a bounded factor, a jump makes the ratio huge.
     constexpr double h = 1e-7, kRatio = 10;
-    for (int32_t id : {EPC_LAW_RATHBONE, EPC_LAW_FEM_TABLE})
-        for (double calibration : {0.0, 1.0})
-            for (const Material& m : kMaterials) {
-                const std::string at = std::string(id == EPC_LAW_RATHBONE ? "rathbone" : "fem_table") +
-                                       " calibration " + std::to_string(int(calibration)) + ", " + m.name;
-                auto law = lawref::make_law(id, lawref::Pair{{m.E, m.nu, m.sy}, true, {0, 0, 0}}, {calibration});
-                ASSERT_NE(law, nullptr) << at;
-                const double dy = lawref::scales(law.get(), kRadius).yield_overlap;
-                int unloadings_compared = 0;
-                for (double x : edges_over_dy(kRadius / dy)) {
-                    const double edge = x * dy;
-                    if (x <= 2.0 || edge > kTop * kRadius) continue;
-                    const std::array<double, 3> d{edge * (1 - 3 * h), edge * (1 - h), edge * (1 + h)};
-                    // Virgin curve.
-                    std::array<double, 3> f{};
-                    for (int k = 0; k < 3; ++k) f[k] = lawref::virgin(law.get(), kRadius, d[k]).force;
-                    EXPECT_GE(f[2], f[1]) << at << ", virgin curve at δ/δ_y = " << x;
-                    EXPECT_LE(std::fabs(f[2] - f[1]), kRatio * std::fabs(f[1] - f[0]) + 1e-12 * f[2])
-                        << at << ", virgin curve at δ/δ_y = " << x << ": " << f[0] << ", " << f[1] << ", " << f[2];
-                    // Unloading from a maximum at each of the three overlaps, to the same overlap just below them
-                    // (edge (1 − 1e-5): on the branch however large the residual overlap): the branch moves with its
-                    // turning point; a jump of ρ or of the branch's shape at the edge would move it far more.
-                    std::array<double, 3> u{};
-                    for (int k = 0; k < 3; ++k) {
-                        auto c = lawref::make_contact(law.get(), kRadius);
-                        lawref::update(c.get(), d[k]);
-                        u[k] = lawref::update(c.get(), edge * (1 - 1e-5)).force;
-                        EXPECT_TRUE(std::isfinite(u[k]) && u[k] >= 0) << at;
-                    }
-                    EXPECT_LE(std::fabs(u[2] - u[1]), kRatio * std::fabs(u[1] - u[0]) + 1e-12 * f[2])
-                        << at << ", unloading from δ/δ_y = " << x << ": " << u[0] << ", " << u[1] << ", " << u[2];
-                    if (u[1] > 0) ++unloadings_compared;
-                }
-                EXPECT_GT(unloadings_compared, 0) << at << ": no edge where the unloading branch was compared";
+    for_each_law_and_material([&](const epc_law* law, const std::string& at) {
+        const double dy = lawref::scales(law, kRadius).yield_overlap;
+        int unloadings_compared = 0;
+        for (double x : edges_over_dy(kRadius / dy)) {
+            const double edge = x * dy;
+            if (x <= 2.0 || edge > kTop * kRadius) continue;
+            const std::array<double, 3> d{edge * (1 - 3 * h), edge * (1 - h), edge * (1 + h)};
+            // Virgin curve.
+            std::array<double, 3> f{};
+            for (int k = 0; k < 3; ++k) f[k] = lawref::virgin(law, kRadius, d[k]).force;
+            EXPECT_GE(f[2], f[1]) << at << ", virgin curve at δ/δ_y = " << x;
+            EXPECT_LE(std::fabs(f[2] - f[1]), kRatio * std::fabs(f[1] - f[0]) + 1e-12 * f[2])
+                << at << ", virgin curve at δ/δ_y = " << x << ": " << f[0] << ", " << f[1] << ", " << f[2];
+            // Unloading from a maximum at each of the three overlaps, to the same overlap just below them
+            // (edge (1 − 1e-5): on the branch however large the residual overlap): the branch moves with its
+            // turning point; a jump of ρ or of the branch's shape at the edge would move it far more.
+            std::array<double, 3> u{};
+            for (int k = 0; k < 3; ++k) {
+                auto c = lawref::make_contact(law, kRadius);
+                lawref::update(c.get(), d[k]);
+                u[k] = lawref::update(c.get(), edge * (1 - 1e-5)).force;
+                EXPECT_TRUE(std::isfinite(u[k]) && u[k] >= 0) << at;
             }
+            EXPECT_LE(std::fabs(u[2] - u[1]), kRatio * std::fabs(u[1] - u[0]) + 1e-12 * f[2])
+                << at << ", unloading from δ/δ_y = " << x << ": " << u[0] << ", " << u[1] << ", " << u[2];
+            if (u[1] > 0) ++unloadings_compared;
+        }
+        EXPECT_GT(unloadings_compared, 0) << at << ": no edge where the unloading branch was compared";
+    });
 }
