@@ -457,9 +457,10 @@ TEST(FemTable2AgainstFem, HeldOutCases) {
     const std::map<std::string, Limits> limits = {
         {"r150_nu35.csv", {0.037, 0.007, 0.01, 0.035, 0.035}},  // measured 3.51, 0.66, 0.88, 3.37, 3.36 %
         {"r60_nu22.csv", {0.055, 0.012, 0.04, 0.10, 0.04}},     // measured 5.12, 1.04, 3.46, 9.42, 3.55 %
+        {"r500_nu30.csv", {0.022, 0.006, 0.006, 0.012, 0.007}}, // measured 2.00, 0.46, 0.40, 0.88, 0.42 %
     };
     const std::vector<std::string> cases = hemisphere_cases("holdout");
-    ASSERT_GE(cases.size(), 2u);
+    ASSERT_GE(cases.size(), 3u);
     for (const std::string& name : cases) {
         const Errors e = compare(hemisphere + name, "holdout", 2, table2_top);
         const Limits l = limits.count(name) ? limits.at(name) : limits.at("r150_nu35.csv");
