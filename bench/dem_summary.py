@@ -14,10 +14,8 @@ NAMES = {"fem_hemisphere": "the whole-hemisphere FEM", "fem_data": "the truncate
 
 
 def find_binary(build):
-    for candidate in (os.path.join(build, "tests", "dem", "epc_dem_tests"),):
-        if os.path.exists(candidate):
-            return candidate
-    return None
+    candidate = os.path.join(build, "tests", "dem", "epc_dem_tests")
+    return candidate if os.path.exists(candidate) else None
 
 
 def parse(text):
