@@ -163,6 +163,16 @@ def solve(txt, wd, F_scale):
     return wt, ok, t, F, U, ph, cyc
 
 
+def held_header(wd):
+    """Header line for the steps the run held apart instead of moving them further apart (fem_run.run_resumable),
+    none for a run that held none."""
+    held = fem_run.held_steps(wd)
+    if not held:
+        return {}
+    return {'steps_held_apart': '; '.join('step %d held at U = %.6g m (the bodies apart, zero force)'
+                                          % (k, -v * 1e-3) for k, v in sorted(held.items()))}
+
+
 def write_curve(out, tag, hdr, U, F, ph, cyc):
     """<out>/<tag>.csv in SI units (the runs are in mm), written whole or not at all."""
     os.makedirs(out, exist_ok=True)
@@ -216,9 +226,12 @@ def run_case(tag, ratio, nu, kind, out, work, opts=None, role=''):
         'overlap_definition': 'delta = U, the approach of the centre (equatorial plane) towards the flat',
         'ccx_version': fem_run.ccx_version(), 'wall_time_s': round(wt, 1), 'ccx_completed': ok,
         'n_points': int(len(t)),
+    }
+    hdr.update(held_header(os.path.join(work, tag)))
+    hdr.update({
         'generated': datetime.datetime.utcnow().strftime('%Y-%m-%dT%H:%M:%SZ'),
         'generator': 'core/calibration/fem_hemisphere.py',
-    }
+    })
     write_curve(out, tag, hdr, U, F, ph, cyc)
     return tag, ok, round(wt), len(t)
 

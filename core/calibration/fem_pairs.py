@@ -82,9 +82,11 @@ def run_pair(tag, s1, s2, out, work, role, n=hemi.MESH_N, inc=PAIR_INC_PER_DOUBL
         'strain_theory': 'NLGEOM (finite strain and rotation)', 'increments_per_doubling': inc,
         'overlap_definition': 'delta = change of the centre distance (the equatorial planes)',
         'ccx_version': fem_run.ccx_version(), 'wall_time_s': round(wt, 1), 'ccx_completed': ok,
-        'n_points': int(len(t)), 'generated': datetime.datetime.utcnow().strftime('%Y-%m-%dT%H:%M:%SZ'),
-        'generator': 'core/calibration/fem_pairs.py',
+        'n_points': int(len(t)),
     })
+    hdr.update(hemi.held_header(os.path.join(work, tag)))
+    hdr.update({'generated': datetime.datetime.utcnow().strftime('%Y-%m-%dT%H:%M:%SZ'),
+                'generator': 'core/calibration/fem_pairs.py'})
     hemi.write_curve(out, tag, hdr, U, F, ph, cyc)
     return tag, ok, round(wt), len(t)
 

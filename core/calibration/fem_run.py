@@ -1,6 +1,5 @@
 #!/usr/bin/env python3
 """Run a CalculiX deck and parse the .dat output (total reaction on the remote arc vs its displacement)."""
-import math
 import os
 import re
 import shutil
@@ -124,6 +123,55 @@ def with_increments(step, n):
     return step[:k] + ['%.6g, %s, %s, %.6g' % (float(a[0]) / n, a[1], a[2], float(a[3]) / n)] + step[k + 1:]
 
 
+def step_target(step):
+    """The prescribed displacement of a step (the value of its first *BOUNDARY line)."""
+    k = next(i for i, l in enumerate(step) if l.upper().startswith('*BOUNDARY')) + 1
+    return float(step[k].split(',')[3])
+
+
+def with_target(step, value):
+    """The step with its prescribed displacement replaced by value."""
+    k = next(i for i, l in enumerate(step) if l.upper().startswith('*BOUNDARY')) + 1
+    a = [v.strip() for v in step[k].split(',')]
+    return step[:k] + ['%s, %s, %s, %.12e' % (a[0], a[1], a[2], value)] + step[k + 1:]
+
+
+HELD_FILE = 'held_steps.txt'
+
+
+def held_steps(workdir):
+    """{step: displacement it was held at} of a run (see run_resumable)."""
+    p = os.path.join(workdir, HELD_FILE)
+    if not os.path.exists(p):
+        return {}
+    return {int(a): float(b) for a, b in (line.split() for line in open(p) if line.strip())}
+
+
+def printed_records(workdir, names):
+    """(t, F) of every record the parts printed, later parts overriding earlier ones at the same time."""
+    rec = {}
+    for n in names:
+        p = os.path.join(workdir, n + '.dat')
+        if os.path.exists(p):
+            t, F, _ = parse_dat(p)
+            rec.update(zip(np.round(t, 9), F))
+    return rec
+
+
+def separated_at(workdir, names, step, steps):
+    """True when the bodies are apart at the end of `step` (its last printed force below 1e-3 of the largest) and
+    the step after it moves them further apart."""
+    rec = printed_records(workdir, names)
+    if not rec or step < 1 or step >= len(steps):
+        return False
+    Fmax = max(abs(v) for v in rec.values())
+    last = [v for k, v in rec.items() if abs(k - step) < 1e-6]
+    if not last or Fmax <= 0:
+        return False
+    apart = abs(step_target(steps[step])) < abs(step_target(steps[step - 1]))
+    return abs(last[0]) <= 1e-3 * Fmax and apart
+
+
 def run_resumable(text, workdir, timeout=6 * 3600, _fresh=False):
     """Run the deck `text` in workdir, continuing a stopped run of the same deck if there is one (a finished one is
     only read again). Returns (wall_time_s of the parts run now or logged, completed, t, F, U), the printed records
@@ -134,7 +182,14 @@ def run_resumable(text, workdir, timeout=6 * 3600, _fresh=False):
     cutbacks) is continued from the step before with that step's increments halved, up to 8 per step: ccx can fail
     on the remainder increment it appends to a step's end (step time 0.999999 after an increment of 1), or on a
     single increment that opens the whole contact at once, and a step's own increments are a finer path through the
-    same contact loss or re-contact."""
+    same contact loss or re-contact.
+
+    A step that fails while the bodies are already apart (zero force at its start) and moves them further apart is
+    held instead: its displacement is set to where it starts. Apart, the force is zero whatever the distance, so the
+    only points lost are zero-force ones, and the next step continues from a state that differs from the designed
+    one by a rigid translation. ccx (2.20) can fail in such a step at any increment size: with no contact force left,
+    its convergence measures are relative to a force that has vanished. The held steps are listed in
+    held_steps.txt of the folder (held_steps())."""
     head, steps = split_steps(text)
     full = '\n'.join(head + sum([with_restart_write(s) for s in steps], [])) + '\n'
     marker = os.path.join(workdir, 'full.inp')
@@ -153,6 +208,14 @@ def run_resumable(text, workdir, timeout=6 * 3600, _fresh=False):
     else:
         wall += sum(logged_time(workdir, n) for n in names if np.isfinite(logged_time(workdir, n)))
     split = {}                  # step number -> increments it is divided into by the parts that follow
+    held = held_steps(workdir)  # step number -> displacement it is held at (apart, see above)
+    last = names[-1]
+    if (not ccx_completed(workdir, last) and '*ERROR' in open(os.path.join(workdir, last + '.log')).read()):
+        done = max(completed_steps(workdir, n) for n in names)
+        if done + 1 not in held and separated_at(workdir, names, done, steps):
+            held[done + 1] = step_target(steps[done - 1])     # an earlier call's last part failed there, apart
+            with open(os.path.join(workdir, HELD_FILE), 'a') as f:
+                f.write('%d %.12e\n' % (done + 1, held[done + 1]))
     for _ in range(8):          # each attempt continues from the last completed step
         if ccx_completed(workdir, names[-1]) and max(completed_steps(workdir, n) for n in names) >= len(steps):
             break
@@ -167,7 +230,8 @@ def run_resumable(text, workdir, timeout=6 * 3600, _fresh=False):
             return run_resumable(text, workdir, timeout, _fresh=True)
         name = 'job%d' % len(names)
         shutil.copyfile(rout, os.path.join(workdir, name + '.rin'))
-        rest = [with_increments(s, split.get(done + 1 + i, 1)) for i, s in enumerate(steps[done:])]
+        rest = [with_target(s, held[k]) if k in held else with_increments(s, split.get(k, 1))
+                for k, s in enumerate(steps[done:], start=done + 1)]
         deck = '\n'.join(['*RESTART, READ, STEP=%d' % done] + sum([with_restart_write(s) for s in rest], []))
         wt, rc = run(deck + '\n', workdir, name, timeout)
         wall += wt
@@ -182,6 +246,11 @@ def run_resumable(text, workdir, timeout=6 * 3600, _fresh=False):
                 return run_resumable(text, workdir, timeout, _fresh=True)
             if '*ERROR' not in log:
                 break                   # stopped from outside: the next call continues from here
+            if done + 1 not in held and separated_at(workdir, names, done, steps):
+                held[done + 1] = step_target(steps[done - 1])     # apart already: stay where the step starts
+                with open(os.path.join(workdir, HELD_FILE), 'a') as f:
+                    f.write('%d %.12e\n' % (done + 1, held[done + 1]))
+                continue
             split[done + 1] = 2 * split.get(done + 1, 1)   # failed inside step done + 1: finer increments there
             if split[done + 1] > 8:
                 break

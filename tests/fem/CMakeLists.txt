@@ -9,3 +9,6 @@ set_tests_properties(fem.elastic_hertz PROPERTIES LABELS "fem" TIMEOUT 600)
 # below yield, C1 at yield, continuity along fine paths, elastic unloading, the identical-sphere mapping.
 add_test(NAME fem.reference_law COMMAND ${EPC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_reference.py)
 set_tests_properties(fem.reference_law PROPERTIES LABELS "fem" TIMEOUT 300)
+# The resumable driver's step logic (which failing step is held apart) on a hand-made deck and output.
+add_test(NAME fem.resumable_steps COMMAND ${EPC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_resumable.py)
+set_tests_properties(fem.resumable_steps PROPERTIES LABELS "fem" TIMEOUT 60)
