@@ -120,17 +120,19 @@ class Library:
         return laws
 
     def law(self, law_id, youngs_modulus, poisson_ratio, yield_stress, second_body=EPC_BODY_RIGID_FLAT,
-            surface_energy=0.0, material2=None):
+            surface_energy=0.0, material2=None, parameters=()):
         """surface_energy > 0 (J/m², each surface) creates the law with EPC_EFFECT_ADHESION. material2, a tuple
-        (E, nu, sigma_y), is the second sphere of a pair of different materials (second_body then a sphere)."""
-        return Law(self, law_id, youngs_modulus, poisson_ratio, yield_stress, second_body, surface_energy, material2)
+        (E, nu, sigma_y), is the second sphere of a pair of different materials (second_body then a sphere).
+        parameters: the law's own parameters in order (epc_law_config.parameters; 0 selects a default)."""
+        return Law(self, law_id, youngs_modulus, poisson_ratio, yield_stress, second_body, surface_energy, material2,
+                   parameters)
 
 
 class Law:
     """One compiled law for one material pair (the second body a rigid flat by default, as in the FEM cases)."""
 
     def __init__(self, library, law_id, youngs_modulus, poisson_ratio, yield_stress, second_body, surface_energy=0.0,
-                 material2=None):
+                 material2=None, parameters=()):
         self.library = library
         lib = library.lib
         padded = PaddedLawConfig()
@@ -143,6 +145,9 @@ class Law:
         config.second_body = EPC_BODY_SPHERE if material2 is not None else second_body
         config.material1 = Material(youngs_modulus, poisson_ratio, yield_stress)
         config.material2 = Material(*material2) if material2 is not None else config.material1
+        config.parameter_count = len(parameters)
+        for k, v in enumerate(parameters):
+            config.parameters[k] = v
         if surface_energy:
             config.effects |= EPC_EFFECT_ADHESION
             config.surface_energy = surface_energy

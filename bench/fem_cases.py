@@ -73,6 +73,7 @@ class FemCase:
         self.name = str(self.meta.get("tag", os.path.splitext(os.path.basename(path))[0]))
         self.role = str(self.meta.get("role", ""))
         self.kind = str(self.meta.get("kind", ""))
+        self.radius_ratio = None
         self.materials = self._pair_materials() if self.kind == "pair" else None
         for quantity, names in ALIASES.items():
             setattr(self, quantity, next((float(self.meta[n]) for n in names if n in self.meta), None))
@@ -94,6 +95,7 @@ class FemCase:
             sy = self.meta[f"sigma_y{k}_Pa"]
             bodies.append((E, float(self.meta[f"nu{k}"]), E if sy == "elastic" else float(sy)))
         self.meta.setdefault("R_m", self.meta["R_star_m"])
+        self.radius_ratio = float(self.meta["R1_m"]) / float(self.meta["R2_m"])   # R1/R2
         for key, value in zip(("E_Pa", "nu", "sigma_y_Pa"), bodies[0]):
             self.meta.setdefault(key, value)
         return tuple(bodies)

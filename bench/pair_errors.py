@@ -6,7 +6,8 @@
 Each law is created for the pair as a DEM code would create it (material1, material2, second body a sphere) and
 driven, at the pair's R*, along the FEM's own history of the centre-distance change (force_errors.py: the same
 measures as the sphere-on-flat report). So the table is the error of the laws' pair mapping (R*, E*, and the
-fitted sphere-on-flat problem of the body that yields first; docs/physics.md), pair by pair.
+fitted sphere-on-flat problem of the body that yields first; for rathbone also its pair rule, beside the plain
+mapping; docs/physics.md "Pairs"), pair by pair.
 """
 import argparse
 import os
@@ -19,6 +20,10 @@ import fem_cases    # noqa: E402
 import force_errors  # noqa: E402
 
 LAWS = ("rathbone", "fem_table", "thornton", "jackson_green")
+# rathbone twice: with its pair rule (the default) and with the plain mapping (pair_rule = 1), both at the pair's
+# radius ratio R1/R2; the others with their defaults.
+VARIANTS = {"rathbone": (("rathbone", lambda case: (0.0, case.radius_ratio, 0.0)),
+                         ("rathbone (plain mapping)", lambda case: (0.0, case.radius_ratio, 1.0)))}
 
 
 def percent(v):
@@ -32,11 +37,12 @@ def table(library, cases):
     for case in cases:
         (m1, m2) = case.materials
         for name in LAWS:
-            law = library.law(ids[name], *m1, material2=m2)
-            r = force_errors.force_errors(law, case)
-            rows.append("| %s | %s | %s | %s | %s | %s | %s |" % (
-                case.name, case.role, name, percent(r["loading_max"]), percent(r["unloading_max"]),
-                percent(r["residual_max"]), percent(r["reloading_max"])))
+            for label, parameters in VARIANTS.get(name, ((name, lambda case: ()),)):
+                law = library.law(ids[name], *m1, material2=m2, parameters=parameters(case))
+                r = force_errors.force_errors(law, case)
+                rows.append("| %s | %s | %s | %s | %s | %s | %s |" % (
+                    case.name, case.role, label, percent(r["loading_max"]), percent(r["unloading_max"]),
+                    percent(r["residual_max"]), percent(r["reloading_max"])))
     return rows
 
 

@@ -1,5 +1,7 @@
 #include "epcontact/core/laws.hpp"
 
+#include <cmath>
+
 namespace epcontact {
 
 AnyLaw make_law(const LawSetup& setup) {
@@ -12,6 +14,10 @@ AnyLaw make_law(const LawSetup& setup) {
             fail(Status::invalid_argument, std::string("parameter_count = ") + std::to_string(setup.parameter_count) +
                                                ": law " + Law::name + " takes at most " +
                                                std::to_string(Law::parameter_specs.size()) + " parameters");
+        // a non-finite parameter is refused with the parameter's name (the generic check only knows its slot)
+        for (int k = 0; k < setup.parameter_count; ++k)
+            if (!std::isfinite(setup.parameters[k]))
+                fail_parameter(Law::name, k, Law::parameter_specs[k].name, setup.parameters[k], "must be finite");
         law.parameters = Law::make(setup);
     });
     const EffectSetup& e = setup.effects;

@@ -19,6 +19,9 @@ add_executable(epc_law_tests
   test_time_step.cpp
 )
 target_link_libraries(epc_law_tests PRIVATE epcontact GTest::gtest_main)
+# The generated calibration constants (core/include/epcontact/core/calibration/*.hpp, plain constexpr numbers), for
+# tests that check a law against the formula its docs state with those constants.
+target_include_directories(epc_law_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
 target_compile_options(epc_law_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(epc_law_tests PRIVATE EPC_FEM_DATA_DIR="${PROJECT_SOURCE_DIR}/core/calibration/fem_data"
                                                   EPC_FEM_HEMISPHERE_DIR="${PROJECT_SOURCE_DIR}/core/calibration/fem_hemisphere"

@@ -65,7 +65,7 @@ double number(const std::string& text) { return text == "inf" ? std::numeric_lim
 
 TEST(LawParameters, EveryParameterIsDocumentedWithItsDefaultAndRange) {
     const std::vector<DocRow> rows = documented_parameters();
-    ASSERT_EQ(rows.size(), 12u) << "the table in docs/physics.md \"Law parameters\"";
+    ASSERT_EQ(rows.size(), 14u) << "the table in docs/physics.md \"Law parameters\"";
     int total = 0;
     for (int32_t i = 0; i < epc_law_count(); ++i) {
         epc_law_info law{};

@@ -25,6 +25,8 @@
 #include <vector>
 
 #include "fem_csv.hpp"
+#include "epcontact/core/calibration/rathbone_calibration_2.hpp"
+#include "epcontact/core/calibration/rathbone_pair_rule.hpp"
 #include "law_reference.hpp"
 
 #ifndef EPC_FEM_HEMISPHERE_DIR
@@ -136,6 +138,9 @@ Errors run_case(const std::string& file, const char* role, std::vector<double> p
     EXPECT_EQ(fem.header.at("role"), role) << file;
     EXPECT_EQ(fem.header.at("strain_theory").rfind("NLGEOM", 0), 0u) << file;
     const auto [pair, R] = case_pair(fem);
+    // a pair of spheres: the radius ratio R1/R2 of its FEM, the default calibration and pair rule
+    if (parameters.empty() && fem.header.count("kind") && fem.header.at("kind") == "pair")
+        parameters = {0.0, fem.number("R1_m") / fem.number("R2_m")};
     auto law = lawref::make_law(EPC_LAW_RATHBONE, pair, parameters);
     auto contact = lawref::make_contact(law.get(), R);
     const double dy = lawref::scales(law.get(), R).yield_overlap;
@@ -255,6 +260,83 @@ TEST(RathbonePairs, IdenticalSpheresHaveTheErrorsOfTheSphereOnAFlat) {
     EXPECT_NEAR(pair.residual, flat.residual, 0.004);
     EXPECT_NEAR(pair.unloading, flat.unloading, 0.004);
     EXPECT_NEAR(pair.reloading, flat.reloading, 0.004);
+}
+
+// An elastic sphere 20 times stiffer on a soft elastic-plastic one (E/σ_y = 100), equal radii
+// (core/calibration/fem_pairs/hard_on_soft_r1, the pair rule's fit case): the soft sphere is indented, not flattened,
+// and carries up to 12 % more force than the sphere-on-flat problem the plain mapping gives (R*, E*, the softer
+// body's yield), with 26 % more elastic recovery. With the pair rule the law meets the pair targets (loading,
+// unloading and re-loading 3 %, residual overlap 4 %); the plain mapping (pair_rule = 1) does not.
+TEST(RathbonePairs, HardOnSoftWithinThePairTargetsOnlyWithThePairRule) {
+    const Errors rule = run_case("hard_on_soft_r1.csv", "fit", {}, EPC_FEM_PAIRS_DIR);
+    EXPECT_GE(rule.full_unloadings, 3);
+    EXPECT_LE(rule.loading_raw, 0.03);
+    EXPECT_LE(rule.unloading, 0.03);
+    EXPECT_LE(rule.reloading, 0.03);
+    EXPECT_LE(rule.residual, 0.04);
+    const Errors plain = run_case("hard_on_soft_r1.csv", "fit", {0.0, 1.0, 1.0}, EPC_FEM_PAIRS_DIR);
+    EXPECT_GT(plain.loading_raw, 0.09);
+    EXPECT_GT(plain.unloading, 0.10);
+}
+
+// The pair rule as docs/physics.md "Pairs" states it, against the plain mapping of the same law: on virgin loading
+// F_rule/F_plain = 1 + k ι δ/R* (ι = R_s/(R_s + R_o) for an elastic other body), and after a turning point the
+// elastic recovery δ_m − δ_res is C(δ_m)^n times the plain one.
+TEST(RathbonePairs, PairRuleIsTheStatedLoadFactorAndRecovery) {
+    using namespace epcontact::calibration;
+    const lawref::Body soft{200e9, 0.3, 2e9}, hard{4e12, 0.3, 4e12};
+    const double Rs = 2e-3, Ro = 0.5e-3, R = Rs * Ro / (Rs + Ro);  // soft sphere (material1) 2 mm, hard 0.5 mm
+    const double share = Rs / (Rs + Ro) * (1.0 - (2e9 / 4e12));
+    auto rule = lawref::make_law(EPC_LAW_RATHBONE, lawref::Pair{soft, false, hard}, {0.0, Rs / Ro});
+    auto plain = lawref::make_law(EPC_LAW_RATHBONE, lawref::Pair{soft, false, hard}, {0.0, Rs / Ro, 1.0});
+    const double dy = lawref::scales(plain.get(), R).yield_overlap;
+    for (double x : {0.5, 1.0, 3.0, 20.0, 80.0, 150.0}) {
+        const double d = x * dy, C = 1.0 + RATHBONE2_PAIR_LOAD * share * std::min(d / R, RATHBONE2_RATIO_HOLD);
+        EXPECT_NEAR(lawref::virgin(rule.get(), R, d).force / lawref::virgin(plain.get(), R, d).force, C, 1e-12) << x;
+    }
+    for (double xm : {20.0, 100.0}) {
+        auto a = lawref::make_contact(rule.get(), R), b = lawref::make_contact(plain.get(), R);
+        const double dm = xm * dy;
+        lawref::update(a.get(), dm);
+        lawref::update(b.get(), dm);
+        lawref::update(a.get(), 0.999 * dm);
+        lawref::update(b.get(), 0.999 * dm);
+        const double res_rule = lawref::get_state(rule.get(), a.get())[0];
+        const double res_plain = lawref::get_state(plain.get(), b.get())[0];
+        const double C = 1.0 + RATHBONE2_PAIR_LOAD * share * std::min(dm / R, RATHBONE2_RATIO_HOLD);
+        EXPECT_NEAR((dm - res_rule) / (dm - res_plain), std::pow(C, RATHBONE2_PAIR_RECOVERY_EXPONENT), 1e-9) << xm;
+    }
+}
+
+// Where the indentation share is 0 the pair rule changes nothing, bit for bit: a sphere on a flat, two identical
+// spheres of any radii, two materials of one yield pressure.
+TEST(RathbonePairs, ZeroIndentationShareIsThePlainMappingBitForBit) {
+    const lawref::Body steel{210e9, 0.3, 700e6}, stiff{630e9, 0.3, 700e6};
+    const std::vector<std::pair<lawref::Pair, double>> pairs = {
+        {lawref::steel_on_flat(), 1.0}, {lawref::Pair{steel, false, steel}, 1.0},
+        {lawref::Pair{steel, false, steel}, 4.0}, {lawref::Pair{steel, false, stiff}, 0.3}};
+    for (const auto& [pair, ratio] : pairs) {
+        auto rule = lawref::make_law(EPC_LAW_RATHBONE, pair, {0.0, ratio});
+        auto plain = lawref::make_law(EPC_LAW_RATHBONE, pair, {0.0, ratio, 1.0});
+        const double R = 1e-3, dy = lawref::scales(plain.get(), R).yield_overlap;
+        auto a = lawref::make_contact(rule.get(), R), b = lawref::make_contact(plain.get(), R);
+        for (double x : {0.5, 3.0, 50.0, 40.0, 30.0, 45.0, 60.0, 10.0, 0.0, 200.0, 150.0}) {
+            const lawref::Sample sa = lawref::update(a.get(), x * dy), sb = lawref::update(b.get(), x * dy);
+            EXPECT_EQ(sa.force, sb.force) << ratio << " " << x;
+            EXPECT_EQ(sa.stiffness, sb.stiffness) << ratio << " " << x;
+        }
+        EXPECT_EQ(lawref::get_state(rule.get(), a.get()), lawref::get_state(plain.get(), b.get()));
+    }
+}
+
+TEST(RathbonePairs, RadiusRatioMustBePositiveAndFinite) {
+    const lawref::Body soft{200e9, 0.3, 2e9}, hard{4e12, 0.3, 4e12};
+    for (double bad : {-1.0, std::nan(""), HUGE_VAL, 2e6}) {
+        EXPECT_EQ(lawref::create_status(EPC_LAW_RATHBONE, lawref::Pair{soft, false, hard}, {0.0, bad}),
+                  EPC_ERR_INVALID_ARGUMENT)
+            << bad;
+        EXPECT_NE(std::string(epc_last_error()).find("radius_ratio"), std::string::npos) << epc_last_error();
+    }
 }
 
 // The calibration parameter: 0 selects the newest set (2), bit for bit; 1 is a different curve (the 0.1.0 one).

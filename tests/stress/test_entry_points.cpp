@@ -168,7 +168,7 @@ TEST_P(EntryPoints, LawCreateRejectsBadConfigFields) {
         const char* name = nullptr;
         epc_law_parameter_name(law_case().id, 0, &name);
         cases.push_back({[n](epc_law_config& c) { c.parameter_count = n; c.parameters[0] = nan_; },
-                         EPC_ERR_INVALID_ARGUMENT, {"nan"}, "parameters[0] NaN"});
+                         EPC_ERR_INVALID_ARGUMENT, {"nan", name ? name : "parameters[0]"}, "parameters[0] NaN"});
     }
     for (const auto& k : cases) {
         epc_law_config c = config(flat);

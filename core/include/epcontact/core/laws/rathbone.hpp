@@ -12,7 +12,9 @@
 // Common: x = δ/δ_y, s = √x, t = s − 1 (δ_y, F_y of Eq. 2 with the project's p_y); ε = δ_y/R of the sphere-on-flat
 // problem of the body that yields first (yielding_body.hpp), E′ = E/(1−ν²). For a pair of spheres δ_y and F_y are
 // the pair's (E*, R*), and the fit's sphere is the yielding body with its own E′: exact for a sphere on a rigid flat
-// and for two identical spheres (the symmetric half problem), an interpolation for other pairs.
+// and for two identical spheres (the symmetric half problem). A body indented by a harder one (parameters 1
+// `radius_ratio` R1/R2 and 2 `pair_rule`) gets calibration 2's pair rule on top: a load factor and a larger elastic
+// recovery, fitted to FEM of two deformable spheres (set_pair_rule below; docs/physics.md "Pairs").
 // F = min(F_unloading, F_virgin): the unloading branch lies below the virgin curve below δ_m and above it beyond, so
 // re-loading retraces it up to δ_m and then continues on the virgin curve, without storing δ_m. The turning point
 // is evaluated once, at the first step below a yielded maximum (x_m > 1), with libm's pow.
@@ -75,6 +77,7 @@
 #include "epcontact/core/laws/common/yielding_body.hpp"
 #include "epcontact/core/calibration/rathbone_calibration.hpp"
 #include "epcontact/core/calibration/rathbone_calibration_2.hpp"
+#include "epcontact/core/calibration/rathbone_pair_rule.hpp"
 
 namespace epcontact {
 
@@ -91,11 +94,19 @@ struct Rathbone {
     static constexpr std::array<const char*, 3> slot_names{"max_overlap_m_or_residual_overlap_m",
                                                            "max_force_N_or_linear_coefficient_N_per_m",
                                                            "unloading_coefficient_N_per_m1.5_or_0"};
-    static constexpr std::array<ParameterSpec, 1> parameter_specs{choice_parameter(
-        "calibration",
-        "constants: 0 the newest (= 2), 1 those of version 0.1.0 (truncated-region small-strain FEM), 2 the "
-        "whole-hemisphere finite-strain FEM (centre approach)",
-        3)};
+    static constexpr std::array<ParameterSpec, 3> parameter_specs{
+        choice_parameter("calibration",
+                         "constants: 0 the newest (= 2), 1 those of version 0.1.0 (truncated-region small-strain FEM), "
+                         "2 the whole-hemisphere finite-strain FEM (centre approach)",
+                         3),
+        real_parameter("radius_ratio",
+                       "R1/R2, the radius of the sphere of material1 over that of material2 (pairs of spheres; the "
+                       "pair rule's indentation share depends on it)",
+                       "", 1.0, 0.0, false, 1e6, true),
+        choice_parameter("pair_rule",
+                         "0 the FEM-fitted pair rule of calibration 2 (load factor and elastic recovery of a body "
+                         "indented by a harder one), 1 the plain mapping (R*, E* and the body that yields first)",
+                         2)};
     static constexpr int newest_calibration = 2;
     using State = std::array<double, state_size>;
 
@@ -108,6 +119,8 @@ struct Rathbone {
         double res_c, res_p, res_n, res_k_eps;  // ρ = c (1 − x_h^−p)^n (1 + k ε x_h)
         double w_inf, w_q, w_k;     // w = w_inf (1 − x_h^−q)(1 − k_w √(ε x_h))
         double x_hold;              // x_h = min(x_m, x_hold)
+        double pair_k;              // pair rule: C = 1 + pair_k min(δ/R*, RATIO_HOLD), pair_k = k ι (0: none)
+        double pair_s_hold;         // s beyond which δ/R* is held (δ/R* = RATIO_HOLD)
     };
 
     struct Parameters {
@@ -161,6 +174,8 @@ struct Rathbone {
         p.stored_force_scale = 1.0;
         if (p.calibration == 2) {
             make_set2(p, nu);
+            if (read_parameter<Rathbone>(setup, 2) == 0.0)
+                set_pair_rule(p, indentation_share(setup, read_parameter<Rathbone>(setup, 1)));
             return p;
         }
         // Far outside the fitted λ range the linear trends could turn the loading curve non-monotone or singular;
@@ -170,6 +185,20 @@ struct Rathbone {
                                           format_value(nu) + " are too far outside the calibrated range "
                                                              "(E'/sigma_y 50-2000, nu 0.2-0.4)");
         return p;
+    }
+
+    // The pair rule (docs/physics.md "Pairs"; our rule, its two constants fitted to the pair FEM by
+    // core/calibration/fit_pair_rule.py). A yielding body pressed by a harder curved one is indented rather than
+    // flattened: the FEM carries more force than the flattened sphere-on-flat problem at the same δ/R*, growing with
+    // δ/R* (by 12 % at δ/R* = 0.09 for an elastic sphere on an equal soft one), and recovers more on unloading
+    // (26 % there). Both are taken as a load factor C = 1 + k ι δ/R* on every branch, folded into the size factor S
+    // so the unloading branch carries it as it carries S, and an elastic recovery δ_m − δ_res scaled by C(δ_m)^n.
+    // With ι = 0 (a flat, identical spheres, equal yield pressures) nothing changes, bit for bit.
+    static void set_pair_rule(Parameters& p, double share) {
+        using namespace calibration;
+        p.set2.pair_k = RATHBONE2_PAIR_LOAD * share;
+        p.set2.pair_s_hold = std::sqrt(RATHBONE2_RATIO_HOLD / p.yield_ratio);
+        p.stored_force_scale /= 1.0 + p.set2.pair_k * RATHBONE2_RATIO_HOLD;
     }
 
     // Set 2: coefficients at Y = 10√ε and ν, both clamped to the calibrated box (outside it the law keeps the
@@ -249,12 +278,18 @@ struct Rathbone {
         const T q = c.size_q * choose(held, T(c.size_s_hold), s);
         const T dq = choose(held, zero, T(c.size_q));  // dQ/ds
         const T shape_num = 1.0 + c.a * t, shape_den = shape_num + t * t * (c.b + c.d * t);
-        const T size_num = 1.0 + c.kappa * q, size_den = 1.0 + c.g * q * q * q;
+        // pair rule: C = 1 + k_p δ/R* = 1 + k_p (δ_y/R*) s², held beyond s_hold (1 and dC/ds = 0 for k_p = 0)
+        const mask_t<T> pair_held = s > c.pair_s_hold;
+        const T pair_s = choose(pair_held, T(c.pair_s_hold), s);
+        const T pair = 1.0 + c.pair_k * p.yield_ratio * pair_s * pair_s;
+        const T dpair = choose(pair_held, zero, 2.0 * c.pair_k * p.yield_ratio * s);
+        const T size_plain = 1.0 + c.kappa * q, size_num = size_plain * pair, size_den = 1.0 + c.g * q * q * q;
         const T num = shape_num * size_num, inverse_den = 1.0 / (shape_den * size_den);
         const T shape = num * inverse_den;
         // dN/ds and dD/ds (dt/ds = 1 above yield, 0 below).
         const T da = choose(yielded, T(c.a), zero);
-        const T dnum = da * size_num + shape_num * c.kappa * dq;
+        // (the pair terms are added last, so that with k_p = 0 every product is the plain one, bit for bit)
+        const T dnum = da * size_num + shape_num * c.kappa * dq * pair + shape_num * size_plain * dpair;
         const T dden = (da + t * (2.0 * c.b + 3.0 * c.d * t)) * size_den + shape_den * 3.0 * c.g * q * q * dq;
         const T dshape = (dnum - shape * dden) * inverse_den;
         Loading<T> r{};
@@ -266,7 +301,7 @@ struct Rathbone {
         const T inverse_size_den = shape_den * inverse_den;
         r.root_x = s;
         r.size = size_num * inverse_size_den;
-        r.dsize = (c.kappa - r.size * 3.0 * c.g * q * q) * dq * inverse_size_den;
+        r.dsize = ((c.kappa * pair - r.size * 3.0 * c.g * q * q) * dq + size_plain * dpair) * inverse_size_den;
         return r;
     }
 
@@ -286,8 +321,12 @@ struct Rathbone {
         const double xm = std::min(max_overlap / (p.yield_ratio * radius), c.x_hold);
         const double w = std::clamp(c.w_inf * (1.0 - std::pow(xm, -c.w_q)) * (1.0 - c.w_k * std::sqrt(p.epsilon * xm)),
                                     0.0, RATHBONE2_W_MAX);
-        const double fitted = c.res_c * std::pow(1.0 - std::pow(xm, -c.res_p), c.res_n) * (1.0 + c.res_k_eps * xm);
+        double fitted = c.res_c * std::pow(1.0 - std::pow(xm, -c.res_p), c.res_n) * (1.0 + c.res_k_eps * xm);
         const Loading<double> v = loading2(p, radius, max_overlap);
+        if (c.pair_k > 0.0) {  // pair rule: the recovery 1 − ρ times C(δ_m)^n, C(δ_m) = 1 + k_p min(δ_m/R*, hold)
+            const double load = 1.0 + c.pair_k * std::min(max_overlap / radius, RATHBONE2_RATIO_HOLD);
+            fitted = 1.0 - std::pow(load, RATHBONE2_PAIR_RECOVERY_EXPONENT) * (1.0 - fitted);
+        }
         // d ln F_v/d ln δ minus d ln S/d ln δ = (dS/ds)(s/2)/S, at δ_m
         const double exponent = v.stiffness * max_overlap / v.force - 0.5 * v.root_x * v.dsize / v.size;
         const double rho = std::min(std::max(fitted, 1.0 - (1.5 - 0.5 * w) / exponent), RATHBONE2_RHO_MAX);
