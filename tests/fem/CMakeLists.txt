@@ -12,3 +12,7 @@ set_tests_properties(fem.reference_law PROPERTIES LABELS "fem" TIMEOUT 300)
 # The resumable driver's step logic (which failing step is held apart) on a hand-made deck and output.
 add_test(NAME fem.resumable_steps COMMAND ${EPC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_resumable.py)
 set_tests_properties(fem.resumable_steps PROPERTIES LABELS "fem" TIMEOUT 60)
+# rathbone's pair rule: the compiled law against the rule as stated (core/calibration/fit_pair_rule.py's emulation
+# on the plain mapping) along every pair FEM, and its constants against the fit of the fit-role pairs.
+add_test(NAME fem.pair_rule COMMAND ${EPC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_pair_rule.py --build ${PROJECT_BINARY_DIR})
+set_tests_properties(fem.pair_rule PROPERTIES LABELS "fem" TIMEOUT 300)
