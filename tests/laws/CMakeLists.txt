@@ -26,5 +26,6 @@ target_compile_options(epc_law_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(epc_law_tests PRIVATE EPC_FEM_DATA_DIR="${PROJECT_SOURCE_DIR}/core/calibration/fem_data"
                                                   EPC_FEM_HEMISPHERE_DIR="${PROJECT_SOURCE_DIR}/core/calibration/fem_hemisphere"
                                                   EPC_FEM_PAIRS_DIR="${PROJECT_SOURCE_DIR}/core/calibration/fem_pairs"
-                                                  EPC_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+                                                  EPC_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
+                                                  EPC_CORE_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/core/include")
 gtest_discover_tests(epc_law_tests PROPERTIES LABELS "laws" DISCOVERY_TIMEOUT 60)

@@ -427,11 +427,35 @@ std::vector<std::string> hemisphere_cases(const std::string& role) {
 
 }  // namespace
 
+// The cases a generated table was built from: its header's "Inputs (...): a, b, c." line (make_fem_table.py writes
+// it), as CSV names. A fit case that arrived after the table was generated is not among them.
+static std::vector<std::string> table_inputs(const char* header) {
+    std::ifstream in(std::string(EPC_CORE_INCLUDE_DIR) + "/epcontact/core/calibration/" + header);
+    std::string line;
+    std::vector<std::string> out;
+    while (std::getline(in, line)) {
+        if (line.rfind("// Inputs", 0) != 0) continue;
+        std::stringstream names(line.substr(line.find("): ") + 3));
+        std::string name;
+        while (std::getline(names, name, ',')) {
+            name.erase(0, name.find_first_not_of(' '));
+            if (!name.empty() && name.back() == '.') name.pop_back();
+            out.push_back(name + ".csv");
+        }
+    }
+    return out;
+}
+
 TEST(FemTable2AgainstFem, ReproducesTheGridCasesItIsBuiltFrom) {
     // The table holds the sawtooth-free trend of each case (the raw force carries an element-crossing sawtooth,
     // single points to ~2 %), the FEM residual overlaps and unloading shapes at the knots x_m = 1, 2, 5, 10, 20, 50,
     // 100, 150, 200; between knots the residual and shape are interpolated in ln x_m.
-    const std::vector<std::string> cases = hemisphere_cases("fit");
+    const std::vector<std::string> fit = hemisphere_cases("fit"), inputs = table_inputs("fem_table_data_2.hpp");
+    std::vector<std::string> cases;
+    for (const std::string& name : inputs) {
+        EXPECT_NE(std::find(fit.begin(), fit.end(), name), fit.end()) << name << ": an input of table 2 without its CSV";
+        cases.push_back(name);
+    }
     ASSERT_GE(cases.size(), 7u);
     for (const std::string& name : cases) {
         const Errors e = compare(hemisphere + name, "fit", 2, table2_top);
