@@ -60,7 +60,8 @@ if(NOT EPC_SANITIZE)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/abi_guard_selftest.sh
             ${CMAKE_CURRENT_SOURCE_DIR}/baseline/epcontact-abi${EPC_ABI_VERSION}.dump
             ${CMAKE_CURRENT_BINARY_DIR}/compliance_selftest)
-  set_tests_properties(abi.compliance abi.compliance_detects_breaks PROPERTIES LABELS "abi" TIMEOUT 120)
+  # (the checker compiles the header twice: 40–160 s on a loaded 2-core machine)
+  set_tests_properties(abi.compliance abi.compliance_detects_breaks PROPERTIES LABELS "abi" TIMEOUT 400)
 endif()
 
 # ---- the hand-written mirrors of the header (ctypes in tests/python and bench, the dlopen Fortran module) ----------
