@@ -16,11 +16,28 @@ FemCase read_fem_case(const std::string& folder, const std::string& file) {
     const epc_test::FemCase raw = epc_test::read_fem_case(folder, file);
     c.header = raw.header;
     c.points = raw.points;
-    auto number = [&](const char* key) { return std::stod(c.header.at(key)); };
-    c.E = number("E_Pa");
-    c.nu = number("nu");
-    c.sigma_y = number("sigma_y_Pa");
-    c.R = number("R_m");
+    auto number = [&](const std::string& key) { return std::stod(c.header.at(key)); };
+    c.pair = c.header.count("kind") && c.header.at("kind") == "pair";
+    if (c.pair) {
+        auto body = [&](const std::string& k) {
+            const double E = number("E" + k + "_Pa");
+            const std::string sy = c.header.at("sigma_y" + k + "_Pa");
+            return epc_material{E, number("nu" + k), sy == "elastic" ? E : std::stod(sy)};
+        };
+        c.material1 = body("1");
+        c.material2 = body("2");
+        c.R1 = number("R1_m");
+        c.R2 = number("R2_m");
+        c.E = c.material1.youngs_modulus;
+        c.nu = c.material1.poisson_ratio;
+        c.sigma_y = c.material1.yield_stress;
+        c.R = number("R_star_m");
+    } else {
+        c.E = number("E_Pa");
+        c.nu = number("nu");
+        c.sigma_y = number("sigma_y_Pa");
+        c.R = number("R_m");
+    }
     c.delta_y = number("delta_y_m");
     c.F_y = number("F_y_N");
     {  // "[5, 20, 50, 100]"
@@ -124,6 +141,19 @@ LawPtr make_law(int32_t law, const FemCase& fem, bool pair, double calibration) 
     // Each FEM reference is compared with the calibration fitted to it (the caller's choice).
     if (law == EPC_LAW_RATHBONE || law == EPC_LAW_FEM_TABLE)
         EXPECT_EQ(epc_law_config_set_parameter(&cfg, "calibration", calibration), EPC_OK) << epc_last_error();
+    epc_law* handle = nullptr;
+    EXPECT_EQ(epc_law_create(&cfg, &handle), EPC_OK) << epc_last_error();
+    return LawPtr(handle);
+}
+
+LawPtr make_pair_law(int32_t law, const FemCase& pair) {
+    EXPECT_TRUE(pair.pair) << pair.file << ": not a pair case";
+    epc_law_config cfg;
+    EXPECT_EQ(epc_law_config_init(&cfg), EPC_OK);
+    cfg.law = law;
+    cfg.second_body = EPC_BODY_SPHERE;
+    cfg.material1 = pair.material1;
+    cfg.material2 = pair.material2;
     epc_law* handle = nullptr;
     EXPECT_EQ(epc_law_create(&cfg, &handle), EPC_OK) << epc_last_error();
     return LawPtr(handle);

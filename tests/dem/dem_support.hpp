@@ -33,11 +33,17 @@ struct FemUnloading {
     double residual = 0;                    // zero crossing of the force (last two loaded points extrapolated)
 };
 
-// A sphere on a rigid flat (the FEM problem).
+// A sphere on a rigid flat (the FEM problem), or two deformable spheres (core/calibration/fem_pairs, header kind
+// "pair": both materials, both radii, δ the change of the centre distance, F the contact force).
 struct FemCase {
     std::string file;
     std::map<std::string, std::string> header;
-    double E = 0, nu = 0, sigma_y = 0, R = 0, delta_y = 0, F_y = 0;
+    double E = 0, nu = 0, sigma_y = 0, R = 0, delta_y = 0, F_y = 0;  // a pair: sphere 1's material, R = the pair's R*
+    bool pair = false;
+    // A pair's spheres; an elastic sphere gets σ_y = E, so that the other yields first (the laws' rule:
+    // yielding_body.hpp), as bench/fem_cases.py does.
+    epc_material material1{}, material2{};
+    double R1 = 0, R2 = 0;
     std::vector<Point> virgin;             // the virgin (envelope) curve from (0, 0), strictly increasing overlap
     std::vector<FemUnloading> unloadings;  // full unloadings in path order (the header's maxima_delta_over_delta_y)
     std::vector<double> nominal_maxima;    // that header list, in δ_y
@@ -82,6 +88,8 @@ using ContactPtr = std::unique_ptr<epc_contact, ContactDeleter>;
 // is the law parameter of rathbone and fem_table (0 = the newest, fitted to fem_hemisphere; 1 = that of 0.1.0,
 // fitted to fem_data) and is not passed to other laws.
 LawPtr make_law(int32_t law, const FemCase& fem, bool pair, double calibration);
+// A pair case's law as a DEM code creates it: both materials, the second body a sphere, default parameters.
+LawPtr make_pair_law(int32_t law, const FemCase& pair);
 ContactPtr make_contact(const epc_law* law, double effective_radius);
 epc_law_scales law_scales(const epc_law* law, double effective_radius);
 double update(epc_contact* c, double overlap);
