@@ -3,6 +3,8 @@
 #                                          every law of the catalogue (every effect variant) with sane counters
 #   bench.report_tools                     the report's FEM reader, residual overlap, restitution energies and ratio
 #                                          statistics against closed forms, through the compiled laws
+#   bench.pair_mixing                      the peers' plain mixing of a pair (bench/pair_mixing.py) against a
+#                                          hand-computed pair, and its error table on a closed-form pair FEM
 #   bench.report_end_to_end                accuracy_vs_cost.py on the smoke JSON and the FEM data present (both
 #                                          references: fem_hemisphere, the default, and fem_data; or none)
 if(NOT TARGET epc_bench_laws OR NOT TARGET epc_bench_effects)
@@ -31,9 +33,11 @@ set_tests_properties(bench.laws_smoke bench.effects_smoke PROPERTIES FIXTURES_SE
 
 add_test(NAME bench.report_tools
   COMMAND ${EPC_SYSTEM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_report_tools.py)
+add_test(NAME bench.pair_mixing
+  COMMAND ${EPC_SYSTEM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_pair_mixing.py)
 add_test(NAME bench.report_end_to_end
   COMMAND ${EPC_SYSTEM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_report_end_to_end.py)
 set_tests_properties(bench.report_end_to_end PROPERTIES FIXTURES_REQUIRED bench_json)
 
-set_tests_properties(bench.laws_smoke bench.effects_smoke bench.report_tools bench.report_end_to_end PROPERTIES
+set_tests_properties(bench.laws_smoke bench.effects_smoke bench.report_tools bench.pair_mixing bench.report_end_to_end PROPERTIES
   LABELS "bench" TIMEOUT 300 ENVIRONMENT "${_env}")
