@@ -8,7 +8,9 @@ the FEM reference curves, and writes accuracy_vs_cost.md, accuracy_vs_cost.png, 
   /usr/bin/python3 bench/accuracy_vs_cost.py --build build --no-bench # accuracy only
 
 A full run also runs the DEM validation tests (build/tests/dem/epc_dem_tests, if built) and rewrites the README's
-DEM figures from them (--no-dem: not).
+DEM figures from them (--no-dem: not). Every run appends "What the peers' mixing costs" (bench/pair_mixing.py: the
+laws on the pair FEM of --pairs-dir with the project's pair mapping and with the peers' plain mixing; on its own:
+/usr/bin/python3 bench/pair_mixing.py).
 
 The laws are always the compiled ones (libepcontact.so.1 through ctypes, epc_ctypes.py). Method: bench/README.md.
 """
@@ -28,6 +30,7 @@ import dem_summary  # noqa: E402
 import epc_ctypes  # noqa: E402
 import fem_cases  # noqa: E402
 import force_errors  # noqa: E402
+import pair_mixing  # noqa: E402
 import readme_summary  # noqa: E402
 import report  # noqa: E402
 import restitution  # noqa: E402
@@ -49,6 +52,8 @@ def parse_args(argv):
     p.add_argument("--fem-dir", default=os.path.join(REPO, "core", "calibration", "fem_hemisphere"),
                    help="FEM reference CSVs (default: core/calibration/fem_hemisphere, the whole-hemisphere finite-"
                         "strain FEM; core/calibration/fem_data is the truncated-region small-strain one)")
+    p.add_argument("--pairs-dir", default=os.path.join(REPO, "core", "calibration", "fem_pairs"),
+                   help="pair FEM CSVs for the mixing section (default: core/calibration/fem_pairs)")
     p.add_argument("--library", help="libepcontact.so.1 to load (default: found in --build)")
     p.add_argument("--laws-json", help="existing epc_bench_laws JSON output: do not run it")
     p.add_argument("--effects-json", help="existing epc_bench_effects JSON output: do not run it")
@@ -202,6 +207,11 @@ def main(argv=None):
     md, _, _, readme_text = report.write(args.out, laws, accuracy, cases, problems, laws_cost, effects_cost, settings,
                                          curves, stick)
     log(f"wrote {md}, accuracy_vs_cost.png, restitution.png, sticking.png")
+    pairs = fem_cases.load_cases(args.pairs_dir)[0] if os.path.isdir(args.pairs_dir) else []
+    pairs = [c for c in pairs if c.kind == "pair"]
+    log(f"the peers' mixing on {len(pairs)} pair FEM cases")
+    with open(md, "a") as f:
+        f.write("\n" + "\n".join(pair_mixing.markdown(pair_mixing.table(library, pairs), pairs)))
     dem_text = None
     dem_binary = None if args.no_dem else dem_summary.find_binary(args.build)
     if dem_binary:

@@ -52,6 +52,7 @@ def test_report_names_every_law_and_path(report, fem_dir):
     assert "Sticking and bouncing" in text and "| thornton+adhesion |" in text
     assert "Which law is cheapest for a given tolerance" in text
     assert "Divider floor" in text and "| rathbone | 2 + 1 |" in text and "| hertz | 1 + 0 |" in text
+    assert "## What the peers' mixing costs" in text and "| same_r1_e300 | rathbone |" in text
     has_csv = os.path.isdir(fem_dir) and any(n.endswith(".csv") for n in os.listdir(fem_dir))
     assert ("no FEM data" in text) != has_csv
     if has_csv:  # the held-out cases are named, and the main table is judged on them
