@@ -35,6 +35,8 @@
 // held-out r60_nu22 and r150_nu35, body 2 a wall) gives the agreement of the existing DEM validation (its tolerances,
 // test_dem_impacts.cpp; the same δ_max and e errors as its DemWallRestitution table, to the printed digit), and on two identical spheres it gives the FEM restitution of their sphere on a flat
 // (r300_nu30, the same material: the symmetric half problem).
+// Unequal radii and materials are checked elastically against Hertz's closed form (UnequalElasticSpheres...) until a
+// pair FEM of unequal radii is present.
 // Run time: a few seconds (≈ 4000 steps per Hertz time, dt = t_Hertz/4000 at each impact's speed).
 #include <gtest/gtest.h>
 
@@ -275,4 +277,32 @@ TEST(DemPairs, IdenticalSpheresRestituteAsTheirSphereOnAFlat) {
         EXPECT_NEAR(p[k].fem.restitution, f[k].fem.restitution, 0.005 * f[k].fem.restitution);
         EXPECT_NEAR(p[k].restitution_error, f[k].restitution_error, 0.005);
     }
+}
+
+// Unequal radii and dissimilar materials, elastic: two spheres (R 1 mm and 4 mm, E 200 GPa / ν 0.3 and 70 GPa /
+// ν 0.25, masses from the radii) with hertz created for the pair must reach Hertz's maximum overlap
+// δ_max = (15 m* v²/(16 E* √R*))^{2/5} (Johnson 1985, ½ m* v² = (8/15) E* √R* δ_max^{5/2}) and rebound with e = 1:
+// R* = R1 R2/(R1 + R2) = 0.8 mm, 1/E* = 0.91/200e9 + 0.9375/70e9 by hand, m* from both masses.
+TEST(DemPairs, UnequalElasticSpheresReachTheHertzMaximum) {
+    const double r1 = 1e-3, r2 = 4e-3, speed = 0.5;
+    const double e_star = 1.0 / (0.91 / 200e9 + 0.9375 / 70e9), r_star = 0.8e-3;
+    const double m1 = sphere_mass(r1), m2 = sphere_mass(r2), m_star = m1 * m2 / (m1 + m2);
+    epc_law_config cfg;
+    ASSERT_EQ(epc_law_config_init(&cfg), EPC_OK);
+    cfg.law = EPC_LAW_HERTZ;
+    cfg.second_body = EPC_BODY_SPHERE;
+    cfg.material1 = epc_material{200e9, 0.3, 1e9};
+    cfg.material2 = epc_material{70e9, 0.25, 0.3e9};
+    epc_law* raw = nullptr;
+    ASSERT_EQ(epc_law_create(&cfg, &raw), EPC_OK) << epc_last_error();
+    LawPtr law(raw);
+    const HeadOn h = head_on(law.get(), r1, m1, r2, m2, speed);
+    const double expected = std::pow(15 * m_star * speed * speed / (16 * e_star * std::sqrt(r_star)), 0.4);
+    std::printf("unequal elastic pair: delta_max %.9e m (Hertz %.9e m), e = %.9f\n", h.max_overlap, expected,
+                h.restitution);
+    // Velocity Verlet at t_H/4000: the sampled turning point is within O((ω dt)²) of the maximum (measured 1.7e-8).
+    EXPECT_NEAR(h.max_overlap, expected, 1e-6 * expected);
+    EXPECT_NEAR(h.restitution, 1.0, 1e-6);
+    EXPECT_LE(std::fabs(h.residual), kEnergyBalanceTolerance);
+    EXPECT_LE(h.momentum, 1e-12);
 }
