@@ -86,8 +86,10 @@ def pair_radii(case):
 
 def law_for(library, law_id, case, mapping):
     m1, m2 = case.materials
-    if mapping == "project":
-        return library.law(law_id, *m1, material2=m2)
+    if mapping == "project":   # rathbone with its pair rule, at the pair's radius ratio R1/R2
+        rathbone = any(law == law_id and name == "rathbone" for law, name, _ in library.catalogue())
+        parameters = (0.0, case.radius_ratio, 0.0) if rathbone else ()
+        return library.law(law_id, *m1, material2=m2, parameters=parameters)
     return library.law(law_id, *plain_mixing(m1, m2, *pair_radii(case), rule=mapping)["material"])
 
 

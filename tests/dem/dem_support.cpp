@@ -154,6 +154,9 @@ LawPtr make_pair_law(int32_t law, const FemCase& pair) {
     cfg.second_body = EPC_BODY_SPHERE;
     cfg.material1 = pair.material1;
     cfg.material2 = pair.material2;
+    // rathbone's pair rule needs the pair's radius ratio R1/R2 (docs/physics.md "Pairs")
+    if (law == EPC_LAW_RATHBONE)
+        EXPECT_EQ(epc_law_config_set_parameter(&cfg, "radius_ratio", pair.R1 / pair.R2), EPC_OK) << epc_last_error();
     epc_law* handle = nullptr;
     EXPECT_EQ(epc_law_create(&cfg, &handle), EPC_OK) << epc_last_error();
     return LawPtr(handle);
