@@ -325,7 +325,8 @@ struct Rathbone {
         const Loading<double> v = loading2(p, radius, max_overlap);
         if (c.pair_k > 0.0) {  // pair rule: the recovery 1 − ρ times C(δ_m)^n, C(δ_m) = 1 + k_p min(δ_m/R*, hold)
             const double load = 1.0 + c.pair_k * std::min(max_overlap / radius, RATHBONE2_RATIO_HOLD);
-            fitted = 1.0 - std::pow(load, RATHBONE2_PAIR_RECOVERY_EXPONENT) * (1.0 - fitted);
+            // at most a full recovery (ρ ≥ 0): far beyond the fit (E/σ_y ~ 10, δ/R* ≥ 0.15) C^n (1 − ρ) exceeds 1
+            fitted = std::max(1.0 - std::pow(load, RATHBONE2_PAIR_RECOVERY_EXPONENT) * (1.0 - fitted), 0.0);
         }
         // d ln F_v/d ln δ minus d ln S/d ln δ = (dS/ds)(s/2)/S, at δ_m
         const double exponent = v.stiffness * max_overlap / v.force - 0.5 * v.root_x * v.dsize / v.size;
