@@ -23,7 +23,8 @@ endif()
 foreach(_t IN ITEMS "two_spheres:test_two_spheres.py:1" "settle_ranks:test_settle_ranks.py:2"
                     "restart:test_restart.py:1" "inputs:test_bad_input.py:1" "plugin:test_stock_lmp_plugin.py:1"
                     "friction:test_friction.py:1" "outputs:test_outputs.py:2"
-                    "die_compaction:test_die_compaction.py:1" "checkpoint:test_checkpoint.py:1")
+                    "die_compaction:test_die_compaction.py:1" "checkpoint:test_checkpoint.py:1"
+                    "adhesion:test_adhesion.py:2")
   string(REPLACE ":" ";" _parts ${_t})
   list(GET _parts 0 _name)
   list(GET _parts 1 _file)

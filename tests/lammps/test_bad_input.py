@@ -57,11 +57,28 @@ def test_valid_input_runs(tmp_path):
     ("1 1 hertz 200e9 0.3 sticky 1", ["sticky"]),
     ("1 2 hertz 200e9 0.3", ["1..1"]),
     ("* * scene /nonexistent/scene.json steel", ["/nonexistent/scene.json"]),
+    ("1 1 hertz 200e9 0.3 adhesion -1", ["adhesion", "-1"]),
+    ("1 1 hertz 200e9 0.3 adhesion nan", ["adhesion", "nan"]),
+    ("1 1 hertz 200e9 0.3 adhesion", ["adhesion", "end of line"]),
+    ("1 1 hertz 200e9 0.3 adhesion 5000", ["surface_energy", "5000"]),
+    ("1 1 hertz 200e9 0.3 adhesion 0.1 maugis", ["maugis"]),
 ])
 def test_bad_coefficients_are_named(tmp_path, coeff, words):
     message = fails(tmp_path, coeff=coeff)
     for word in words:
         assert word.lower() in message.lower(), message
+
+
+def test_adhesive_neck_longer_than_the_skin_is_refused(tmp_path):
+    # JKR's neck of two of these spheres (R* = 0.5 mm, E* = 110 GPa, w = 2 Gamma = 2 J/m^2):
+    # |delta_f| = (3/4)(pi^2 w^2 R*/E*^2)^(1/3) = 8.8e-9 m, longer than the 1e-9 m skin.
+    message = fails(tmp_path, coeff="1 1 hertz 200e9 0.3 adhesion 1", extra="neighbor 1e-9 bin")
+    assert "skin" in message and "1e-09" in message, message
+
+
+def test_adhesion_on_the_wall_is_refused(tmp_path):
+    message = fails(tmp_path, extra="fix floor all epcontact/wall zlo 0.0 hertz 200e9 0.3 adhesion 0.1")
+    assert "adhesion" in message and "wall" in message, message
 
 
 def test_ghost_velocities_are_required(tmp_path):

@@ -1,6 +1,7 @@
 #include "contact_batch.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace epc_lammps {
 
@@ -11,13 +12,16 @@ std::string ContactBatch::bind(const epc_law* l) {
     state.clear();
     if (epc_law_state_size(law, &state_size) != EPC_OK || epc_law_effects(law, &effects) != EPC_OK)
         return epc_last_error();
-    // An adhesive contact pulls at negative overlap, beyond the neighbour cut-off of touching spheres, and would
-    // lose its history there: not supported by these styles.
-    if (effects & EPC_EFFECT_ADHESION)
-        return "the adhesion effect is not supported in LAMMPS (its cut-off does not reach the pull-off distance)";
     swap_signs.assign(static_cast<std::size_t>(state_size), 1);
-    for (int64_t s = 0; s < state_size; ++s)
+    attached_slot = -1;
+    for (int64_t s = 0; s < state_size; ++s) {
         if (epc_law_state_slot_swap_sign(law, s, &swap_signs[s]) != EPC_OK) return epc_last_error();
+        const char* name = nullptr;
+        if (epc_law_state_slot_name(law, s, &name) != EPC_OK) return epc_last_error();
+        if (std::strcmp(name, "adhesion_attached") == 0) attached_slot = s;
+    }
+    if ((effects & EPC_EFFECT_ADHESION) && attached_slot < 0)
+        return "an adhesive law without the adhesion_attached state slot (a library older than 0.2.0?)";
     return "";
 }
 
@@ -30,6 +34,7 @@ void ContactBatch::grow(int64_t needed) {
         v->resize(3 * n);
     for (auto* v : {&atom_i, &atom_j, &branch}) v->resize(n);
     history.resize(n);
+    touch.resize(n);
     // SoA: the slots of the contacts gathered so far move to their places at the new capacity.
     const std::size_t old = state_size > 0 ? state.size() / static_cast<std::size_t>(state_size) : 0;
     std::vector<double> grown(n * static_cast<std::size_t>(state_size > 0 ? state_size : 1));
@@ -41,7 +46,7 @@ void ContactBatch::grow(int64_t needed) {
 ContactBatch::Arrays ContactBatch::arrays() {
     return {overlap.data(), radius.data(), mass.data(), rate.data(), normal.data(), tangential_increment.data(),
             rotation_increment.data(), state.data(), capacity(), force.data(), tangential_force.data(), rolling_torque.data(),
-            lever_i.data(), lever_j.data(), atom_i.data(), atom_j.data(), history.data()};
+            lever_i.data(), lever_j.data(), atom_i.data(), atom_j.data(), history.data(), touch.data()};
 }
 
 std::string ContactBatch::evaluate() {

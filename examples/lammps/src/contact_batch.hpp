@@ -15,6 +15,9 @@ struct ContactBatch {
     int64_t state_size = 0;
     int32_t effects = 0;
     std::vector<int> swap_signs;  // per state slot, from epc_law_state_slot_swap_sign
+    // EPC_EFFECT_ADHESION: the state slot "adhesion_attached" (1 while the contact holds, also at negative overlap
+    // down to its pull-off point; the library sets it to 0 when the contact lets go); -1 without adhesion.
+    int64_t attached_slot = -1;
 
     int64_t count = 0;
     // Inputs (vectors: 3 doubles per contact). The state is SoA: slot k of contact c at state[k * capacity() + c],
@@ -31,6 +34,7 @@ struct ContactBatch {
     // in LAMMPS's per-neighbour history, or in the wall's per-atom history; nullptr: none).
     std::vector<int> atom_i, atom_j;
     std::vector<double*> history;
+    std::vector<int*> touch;  // the pair's touch flag in the neighbour list (the pair style's adhesive contacts)
     std::vector<double> lever_i, lever_j;  // distance from each centre to the contact point
 
     // Raw pointers to the arrays, for a gather loop that keeps them in registers; valid until the next grow().
@@ -40,6 +44,7 @@ struct ContactBatch {
         double *force, *tangential_force, *rolling_torque, *lever_i, *lever_j;
         int *atom_i, *atom_j;
         double** history;
+        int** touch;
     };
 
     // Describes the law (state size, effects, swap signs); "" on success.

@@ -18,6 +18,16 @@ using namespace FixConst;
 
 namespace epc_lammps {
 
+namespace {
+// An adhesive contact with the wall pulls at negative overlap, where this fix's per-atom history is not kept (it
+// follows the overlap test of touching spheres): the wall takes no adhesion.
+std::string refuse_adhesion(const ContactBatch& b) {
+    if (b.effects & EPC_EFFECT_ADHESION)
+        return "the adhesion effect is not supported on the wall (only between spheres, pair_style epcontact)";
+    return "";
+}
+}  // namespace
+
 FixEpcontactWall::FixEpcontactWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
     const std::string usage = "fix epcontact/wall: expected ID group epcontact/wall SIDE C0 LAW ... or "
                               "... SIDE C0 scene FILE WALL_MATERIAL NAME_1 .. NAME_n (SIDE: xlo xhi ylo yhi zlo zhi)";
@@ -60,7 +70,8 @@ FixEpcontactWall::FixEpcontactWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp,
                 if (batches_[k].law == law) index = static_cast<int>(k);
             if (index < 0) {
                 batches_.emplace_back();
-                const std::string err = batches_.back().bind(law);
+                std::string err = batches_.back().bind(law);
+                if (err.empty()) err = refuse_adhesion(batches_.back());
                 if (!err.empty()) error->all(FLERR, "fix epcontact/wall: " + err);
                 index = static_cast<int>(batches_.size() - 1);
             }
@@ -73,6 +84,7 @@ FixEpcontactWall::FixEpcontactWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp,
         if (!err.empty()) error->all(FLERR, "fix epcontact/wall: " + err);
         batches_.emplace_back();
         err = batches_.back().bind(owned_law_);
+        if (err.empty()) err = refuse_adhesion(batches_.back());
         if (!err.empty()) error->all(FLERR, "fix epcontact/wall: " + err);
         std::fill(law_of_type_.begin() + 1, law_of_type_.end(), 0);
     }

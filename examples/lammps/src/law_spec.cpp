@@ -1,6 +1,7 @@
 #include "law_spec.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 
 namespace epc_lammps {
@@ -41,7 +42,7 @@ std::string parse_material(const std::vector<std::string>& words, std::size_t& k
 std::string parse_law_spec(const std::vector<std::string>& words, std::size_t first, int32_t second_body,
                            LawSpec& spec) {
     spec = LawSpec{};
-    epc_law_config_init(&spec.config);
+    epc_law_config_init_v3(&spec.config);  // the whole struct: surface_energy and adhesion_model are read
     spec.config.second_body = second_body;
     if (first >= words.size()) return "missing law name";
     spec.law_name = words[first];
@@ -100,9 +101,22 @@ std::string parse_law_spec(const std::vector<std::string>& words, std::size_t fi
                 spec.config.rolling_model = words[k] == "epsd" ? EPC_ROLLING_EPSD : EPC_ROLLING_CONSTANT_TORQUE;
                 ++k;
             }
+        } else if (key == "adhesion") {
+            err = need_number("the surface energy Gamma of each surface (J/m^2)");
+            // A negative or NaN Gamma is refused here, naming the keyword; the range is the library's
+            // (its message names surface_energy).
+            if (err.empty() && !(std::isfinite(v) && v > 0.0))
+                return "adhesion: the surface energy Gamma must be a finite number > 0 (J/m^2), got " + words[k - 1];
+            spec.config.effects |= EPC_EFFECT_ADHESION;
+            spec.config.surface_energy = v;
+            spec.config.adhesion_model = EPC_ADHESION_JKR;
+            if (err.empty() && k < words.size() && (words[k] == "jkr" || words[k] == "dmt")) {
+                spec.config.adhesion_model = words[k] == "jkr" ? EPC_ADHESION_JKR : EPC_ADHESION_DMT;
+                ++k;
+            }
         } else {
             return "unknown keyword '" + key +
-                   "' (expected material2, yield_factor, parameters, damping, tangential or rolling)";
+                   "' (expected material2, yield_factor, parameters, damping, tangential, rolling or adhesion)";
         }
         if (!err.empty()) return err;
     }
@@ -116,7 +130,8 @@ std::string mix_law_specs(const LawSpec& ii, const LawSpec& jj, LawSpec& ij) {
     bool same = a.effects == b.effects && a.yield_pressure_factor == b.yield_pressure_factor &&
                 a.parameter_count == b.parameter_count && a.restitution == b.restitution &&
                 a.friction_coefficient == b.friction_coefficient && a.rolling_friction == b.rolling_friction &&
-                a.rolling_model == b.rolling_model && a.limit_damping == b.limit_damping;
+                a.rolling_model == b.rolling_model && a.limit_damping == b.limit_damping &&
+                a.surface_energy == b.surface_energy && a.adhesion_model == b.adhesion_model;
     for (int p = 0; same && p < a.parameter_count; ++p) same = a.parameters[p] == b.parameters[p];
     if (!same) return "the two types differ in effects or law parameters";
     ij = ii;

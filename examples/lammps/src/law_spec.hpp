@@ -3,8 +3,10 @@
 // and the wall:
 //
 //   LAW E nu [sigma_y] [material2 E2 nu2 [sigma_y2]] [yield_factor A] [parameters n p1 .. pn]
-//       [damping e [limit]] [tangential mu] [rolling mu_r [epsd|constant]]
+//       [damping e [limit]] [tangential mu] [rolling mu_r [epsd|constant]] [adhesion Gamma [jkr|dmt]]
 //
+// adhesion: the library's EPC_EFFECT_ADHESION with surface_energy = Gamma, the surface energy of EACH surface
+// (J/m^2; work of adhesion w = 2 Gamma, JKR pull-off force 3 pi Gamma R*), JKR (default) or DMT.
 // LAW is any name epc_law_from_name knows ("hertz", "thornton", ...). Units are those of the numbers (use
 // `units si` in LAMMPS: the library works in SI). Validation of the values is the library's (epc_law_create), so
 // its messages, which name the parameter and value, reach the user unchanged.

@@ -1,5 +1,6 @@
 #include "pair_epcontact.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -66,6 +67,12 @@ void PairEpcontact::allocate() {
 }
 
 namespace {
+
+std::string format_number(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", value);
+    return buffer;
+}
 
 // A finite number > 0, or an error naming the setting.
 double positive_setting(LAMMPS_NS::Error* error, const char* what, const char* text) {
@@ -290,6 +297,7 @@ void PairEpcontact::init_style() {
     MPI_Allreduce(local.data(), type_radius_max_.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
     if (radius_max_setting_ > 0.0)
         for (double& r : type_radius_max_) r = std::max(r, radius_max_setting_);
+    adhesion_reach();
 
     // A size list (cut-off r_i + r_j + skin per pair) with history: LAMMPS marks the pairs that touch at each
     // build, and fix NEIGH_HISTORY hands them their history.
@@ -348,7 +356,56 @@ void PairEpcontact::check_time_step() {
 }
 
 double PairEpcontact::init_one(int i, int j) {
-    return type_radius_max_[i] + type_radius_max_[j];
+    return type_radius_max_[i] + type_radius_max_[j] + reach_[i][j];
+}
+
+// Adhesive laws: a JKR contact keeps pulling at negative overlap, its neck, down to the overlap where the library
+// lets it go (adhesion_attached = 0). The contact keeps its history there: beyond_contact tells fix NEIGH_HISTORY
+// to hand the history to every listed pair whose partner held it, not only to the pairs the list build found
+// touching (r < r_i + r_j), and the contact loop drops it only when the library says it let go. LAMMPS's size list
+// holds the pairs within r_i + r_j + skin at each build, so a contact stays listed (and its history with it) as long
+// as its neck is shorter than the skin: checked here for the elastic neck of the largest spheres, and at every step
+// for each attached contact (a yielded contact's neck may be longer, on its unloading radius).
+// The elastic neck (Johnson, Kendall & Roberts 1971; docs/physics.md): δ_f = −(3/4)(π² w² R*/E*²)^{1/3}. Written with
+// Tabor's μ = (R* w²/(E*² z0³))^{1/3} that the library reports (epc_law_scales, z0 = 0.4 nm), w² R*/E*² = μ³ z0³ and
+// |δ_f| = (3/4) π^{2/3} μ z0: the same for a law from pair coefficients or from a scene, without reading its Γ.
+// DMT has no neck (its contact ends at u = 0).
+void PairEpcontact::adhesion_reach() {
+    const int ntypes = atom->ntypes;
+    reach_.assign(ntypes + 1, std::vector<double>(ntypes + 1, 0.0));
+    bool adhesive = false;
+    for (int i = 1; i <= ntypes; ++i)
+        for (int j = i; j <= ntypes; ++j) {
+            const int law = law_index_[i][j];
+            if (law < 0 || !(batches_[law].effects & EPC_EFFECT_ADHESION)) continue;
+            adhesive = true;
+            const double ri = type_radius_max_[i], rj = type_radius_max_[j];
+            if (!(ri > 0.0 && rj > 0.0)) continue;  // no atom of the type yet: nothing to reach
+            epc_law_scales scales{};
+            scales.struct_size = sizeof scales;
+            if (epc_law_scales_get(batches_[law].law, ri * rj / (ri + rj), &scales) != EPC_OK)
+                error->all(FLERR, "pair epcontact " + std::to_string(i) + " " + std::to_string(j) + ": " + epc_last_error());
+            constexpr double z0 = 0.4e-9;  // the Tabor number's z0 (epcontact.h, epc_law_scales.tabor_number)
+            const double reach = 0.75 * std::cbrt(M_PI * M_PI) * scales.tabor_number * z0;
+            reach_[i][j] = reach_[j][i] = reach;
+            if (neighbor->skin < reach)
+                error->all(FLERR, "pair epcontact " + std::to_string(i) + " " + std::to_string(j) +
+                                      ": the adhesive neck reaches " + format_number(reach) +
+                                      " m below zero overlap, beyond the neighbour skin " +
+                                      format_number(neighbor->skin) +
+                                      " m: a contact would lose its history there; use neighbor with a skin >= " +
+                                      format_number(reach) + " m");
+        }
+    beyond_contact = adhesive ? 1 : 0;
+}
+
+// An adhesive contact the library still holds at overlap δ < −skin may leave the neighbour list at the next build
+// (adhesion_reach): stop rather than lose its history.
+void PairEpcontact::neck_beyond_skin(int i, int j, double overlap) {
+    error->one(FLERR, "pair epcontact: the adhesive contact of atoms " + std::to_string(atom->tag[i]) + " and " +
+                          std::to_string(atom->tag[j]) + " still holds at overlap " + format_number(overlap) +
+                          " m, beyond the neighbour skin " + format_number(neighbor->skin) +
+                          " m (a yielded contact's neck is longer than the elastic one): use a larger neighbor skin");
 }
 
 namespace {
@@ -598,6 +655,17 @@ void PairEpcontact::scatter_block(int law, bool newton) {
         scatter<Effects>(at, a, c, newton || j < nlocal, fi);
         if (ns > 0) {
             double* h = a.history[c];
+            if constexpr ((Effects & EPC_EFFECT_ADHESION) != 0) {
+                // At δ ≤ 0 the contact exists only while the library holds it (its neck): once it lets go the
+                // next touch is a fresh contact, as for the other laws at δ ≤ 0.
+                const bool attached = a.state[b.attached_slot * a.state_stride + c] != 0.0;
+                if (!(a.overlap[c] > 0.0) && !attached) {
+                    *a.touch[c] = 0;
+                    std::fill(h, h + size_history_, 0.0);
+                    continue;  // its force is 0: nothing to add
+                }
+                if (attached && a.overlap[c] < -skin_) neck_beyond_skin(a.atom_i[c], j, a.overlap[c]);
+            }
             h[0] = tag;
             slots_out(h + history_header, a.state + c, a.state_stride, ns);
         }
@@ -614,6 +682,8 @@ void PairEpcontact::scatter_block(int law, bool newton) {
 void PairEpcontact::flush(int law, bool newton) {
     const std::string err = batches_[law].evaluate();
     if (!err.empty()) error->one(FLERR, "pair epcontact: " + err);
+    if (batches_[law].effects & EPC_EFFECT_ADHESION)
+        return scatter_block<all_effects | EPC_EFFECT_ADHESION>(law, newton);
     switch (batches_[law].effects & all_effects) {
         case 0: return scatter_block<0>(law, newton);
         case EPC_EFFECT_DAMPING: return scatter_block<EPC_EFFECT_DAMPING>(law, newton);
@@ -655,7 +725,13 @@ void PairEpcontact::contact_loop(double dt, bool newton) {
             const double d[3] = {x[j][0] - xi[0], x[j][1] - xi[1], x[j][2] - xi[2]};
             const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
             const double radsum = radi + radius[j];
-            if (law < 0 || rsq >= radsum * radsum || rsq == 0.0) {
+            // Apart (δ ≤ 0): a contact only if it is an adhesive one that its history says exists (its neck); the
+            // library decides whether it still holds.
+            bool apart = rsq >= radsum * radsum;
+            if constexpr ((Effects & EPC_EFFECT_ADHESION) != 0)
+                apart = apart && !(law >= 0 && touch && touch[jj] && all_history[jj * dnum] == law + 1 &&
+                                   (batches_[law].effects & EPC_EFFECT_ADHESION));
+            if (law < 0 || apart || rsq == 0.0) {
                 if (touch && touch[jj]) {  // the contact opened: the next touch is a fresh contact
                     touch[jj] = 0;
                     all_history[jj * dnum] = 0.0;
@@ -677,6 +753,7 @@ void PairEpcontact::contact_loop(double dt, bool newton) {
                     for (int64_t k = 0; k < ns; ++k) a.state[k * a.state_stride + c] = 0.0;
                 }
                 touch[jj] = 1;
+                if constexpr ((Effects & EPC_EFFECT_ADHESION) != 0) a.touch[c] = &touch[jj];
             }
             if (c + 1 == block_contacts) flush(law, newton);
         }
@@ -694,20 +771,25 @@ void PairEpcontact::compute(int eflag, int vflag) {
     const double dt = replay ? 0.0 : update->dt;
     const bool newton = force->newton_pair != 0;
 
-    if (history_ && (history_.nlocal_neigh() != atom->nlocal || !history_.firstflag()))
+    // (A rank without atoms has no per-atom arrays: firstflag may be null there.)
+    if (history_ && (history_.nlocal_neigh() != atom->nlocal || (atom->nlocal > 0 && !history_.firstflag())))
         error->one(FLERR, std::string("pair epcontact: fix NEIGH_HISTORY does not hold this list's history "
                                       "(a LAMMPS whose layout src/neigh_history_access.hpp does not match?)"));
 
     const std::size_t nlaws = batches_.size();
     arrays_.resize(nlaws);
     int32_t effects = 0;
+    bool adhesive = false;
     for (std::size_t law = 0; law < nlaws; ++law) {
         batches_[law].clear();
         batches_[law].grow(block_contacts);
         if (energy_.size() < static_cast<std::size_t>(batches_[law].capacity())) energy_.resize(batches_[law].capacity());
         arrays_[law] = batches_[law].arrays();
         effects |= batches_[law].effects & all_effects;
+        adhesive |= (batches_[law].effects & EPC_EFFECT_ADHESION) != 0;
     }
+    skin_ = neighbor->skin;
+    if (adhesive) return contact_loop<all_effects | EPC_EFFECT_ADHESION>(dt, newton);
     switch (effects) {
         case 0: return contact_loop<0>(dt, newton);
         case EPC_EFFECT_DAMPING: return contact_loop<EPC_EFFECT_DAMPING>(dt, newton);
@@ -735,7 +817,8 @@ double PairEpcontact::single(int i, int j, int itype, int jtype, double rsq, dou
     for (int k = 0; k < single_extra; ++k) svector[k] = 0.0;
     const int law = law_index_[itype][jtype];
     const double radsum = atom->radius[i] + atom->radius[j];
-    if (law < 0 || rsq >= radsum * radsum || rsq == 0.0) return 0.0;
+    const bool apart = rsq >= radsum * radsum;  // an adhesive contact may hold there (its neck)
+    if (law < 0 || (apart && !(single_batches_[law].effects & EPC_EFFECT_ADHESION)) || rsq == 0.0) return 0.0;
     ContactBatch& b = single_batches_[law];
     b.clear();
     int body1 = i, body2 = j;
@@ -752,6 +835,7 @@ double PairEpcontact::single(int i, int j, int itype, int jtype, double rsq, dou
         h = find(i, j);
         if (!h && (h = find(j, i))) std::swap(body1, body2);
     }
+    if (apart && !(h && h[0] == law + 1)) return 0.0;  // apart and no neck
     double** x = atom->x;
     const double d[3] = {x[body2][0] - x[body1][0], x[body2][1] - x[body1][1], x[body2][2] - x[body1][2]};
     const double r = std::sqrt(rsq);

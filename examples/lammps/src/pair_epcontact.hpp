@@ -8,6 +8,7 @@
 //                                           V: largest impact velocity expected, for the timestep check (default:
 //                                           twice the largest atom speed at the start of each run)
 //   pair_coeff I J LAW E nu [sigma_y] [material2 ...] [damping e] [tangential mu] [rolling mu_r [epsd|constant]]
+//              [adhesion Gamma [jkr|dmt]]     Gamma: surface energy of each surface, J/m^2 (law_spec.hpp)
 //   pair_coeff * * scene FILE.json NAME_1 .. NAME_ntypes   (material names per type; NULL: no interaction)
 //
 // At each run's start the timestep is checked against epc_law_time_step for the smallest radius and density of each
@@ -23,6 +24,9 @@
 // The fix is made at init with an ID that names the laws' layout (law ids, effects, state sizes), so that a
 // restart file written under other pair coefficients is not read as this one's history (LAMMPS reports its
 // data as unused). No law with state: no history at all.
+// Adhesion: an adhesive contact pulls at negative overlap (the JKR neck) and keeps its history there until the library
+// lets it go (state slot adhesion_attached = 0); the cut-off of each type pair adds the elastic neck's length, and
+// the neighbour skin must be at least that long (init_style stops otherwise; see adhesion_reach in the .cpp).
 //
 // single() (compute pair/local): energy as below, fforce from the normal force; extra values p1 normal force F_n (N),
 // p2 overlap (m), p3 branch (EPC_BRANCH_*), p4..p6 tangential force on atom i (N), p7.. the law's state slots
@@ -84,6 +88,8 @@ private:
     void ensure_diagnostics();
     void ensure_history(int size_history);
     void check_time_step();
+    void adhesion_reach();
+    void neck_beyond_skin(int i, int j, double overlap);
     // The contact loop (contacts in blocks per law, pair_epcontact.cpp) for the union of the laws' effects.
     template <int32_t Effects>
     void contact_loop(double dt, bool newton);
@@ -100,6 +106,8 @@ private:
     double radius_max_setting_ = 0.0;
     double impact_velocity_setting_ = 0.0;  // m/s, 0: twice the largest atom speed at init
     std::vector<double> type_radius_max_;        // per type, set at init
+    std::vector<std::vector<double>> reach_;     // [I][J] adhesive neck below zero overlap (m), 0 without adhesion
+    double skin_ = 0.0;                          // neighbor skin, during compute()
     std::vector<std::vector<int>> law_index_;    // [I][J] -> index into laws_ / batches_, -1: no interaction
     std::vector<std::vector<LawSpec>> specs_;    // [I][J] from pair_coeff (coefficient mode)
     std::vector<std::vector<int>> spec_set_;
