@@ -3,7 +3,7 @@
 // best one below it: the heading says what the CPU has), on the overlap histories of history.hpp (random branch
 // order); the bandwidth bound of each law's traffic (bandwidth_bound.hpp); the plain Hertz loop a user would write
 // inline, compiled for this CPU (plain_hertz.c); the effects the vector kernel runs (damping, the tangential spring,
-// both) on every law with a vector kernel, at every level, with each effect's extra time over its bare law; and two
+// both, adhesion JKR and DMT; adhesion with catalogue.cpp's surface energy) on every law with a vector kernel, at every level, with each effect's extra time over its bare law; and two
 // threads on disjoint halves of 10⁶ contacts against one thread on all of them (wall time). Names:
 //   batch/<law>/<contacts>/<level>   batch/<law>+<effects>/<contacts>/<level>   bound/<traffic>/<contacts>
 //   plain/hertz/<contacts>   threads/<law>/<contacts>/<threads>
@@ -39,10 +39,13 @@ const char* const vector_laws[] = {"hertz",        "rathbone", "thornton",     "
 struct EffectCombo {
     const char* suffix;
     std::int32_t effects;
+    std::int32_t adhesion_model = 0;
 };
 const EffectCombo effect_combos[] = {{"+damping", EPC_EFFECT_DAMPING},
                                      {"+tangential", EPC_EFFECT_TANGENTIAL},
-                                     {"+damping+tangential", EPC_EFFECT_DAMPING | EPC_EFFECT_TANGENTIAL}};
+                                     {"+damping+tangential", EPC_EFFECT_DAMPING | EPC_EFFECT_TANGENTIAL},
+                                     {"+adhesion", EPC_EFFECT_ADHESION},
+                                     {"+adhesion_dmt", EPC_EFFECT_ADHESION, EPC_ADHESION_DMT}};
 
 bool has_vector_kernel(const std::string& law) {
     for (const char* name : vector_laws)
@@ -236,7 +239,8 @@ int main(int argc, char** argv) {
         }
         if (has_vector_kernel(entry.name))
             for (const EffectCombo& combo : effect_combos) {
-                LawPtr with_effects = create_law(entry.id, EffectChoice{combo.effects});
+                LawPtr with_effects =
+                    create_law(entry.id, EffectChoice{combo.effects, EPC_ROLLING_EPSD, combo.adhesion_model});
                 const epc_law* effect_law = with_effects.get();
                 const std::string variant = entry.name + combo.suffix;
                 for (std::int64_t n : options.sizes)

@@ -83,6 +83,44 @@ inline Pack absolute(Pack x) { return Pack(hn::Abs(x.v)); }
 inline PackMask finite(Pack x) { return PackMask{hn::IsFinite(x.v)}; }
 inline Pack choose(PackMask mask, Pack a, Pack b) { return Pack(hn::IfThenElse(mask.m, a.v, b.v)); }
 inline bool any(PackMask) { return true; }  // kernels/lanes.hpp: every branch computed for a vector
+inline bool some_lane(PackMask m) { return !hn::AllFalse(D(), m.m); }  // effects/adhesion.hpp: a loop's end
+
+// The cube root of finite x > 0 with the bits of the scalar positive_cbrt (effects/adhesion.hpp), which has glibc's:
+// the same frexp, polynomial, Halley step and ldexp, in the same order, on every lane. The exponent arithmetic runs
+// on doubles (|xe| < 2¹¹: exact), xe / 3 truncated as C's integer division, and its remainder picks the factor.
+inline Pack positive_cbrt(Pack x) {
+    const D d;
+    const hn::RebindToUnsigned<D> du;
+    const hn::RebindToSigned<D> di;
+    // frexp: a subnormal x (x < DBL_MIN, its exponent bits 0) is scaled by 2⁵⁴ first.
+    const hn::Mask<D> subnormal = hn::Lt(x.v, hn::Set(d, 2.2250738585072014e-308));
+    auto bits = hn::BitCast(du, hn::IfThenElse(subnormal, hn::Mul(x.v, hn::Set(d, 18014398509481984.0)), x.v));
+    const hn::Vec<D> xe = hn::Sub(hn::Sub(hn::ConvertTo(d, hn::BitCast(di, hn::ShiftRight<52>(bits))), hn::Set(d, 1022.0)),
+                                  hn::IfThenElseZero(subnormal, hn::Set(d, 54.0)));
+    bits = hn::Or(hn::And(bits, hn::Set(du, 0x000fffffffffffffULL)), hn::Set(du, 1022ULL << 52));
+    const Pack xm(hn::BitCast(d, bits));
+    const Pack u = 0.354895765043919860 +
+                   ((1.50819193781584896 +
+                     ((-2.11499494167371287 +
+                       ((2.44693122563534430 +
+                         ((-1.83469277483613086 + (0.784932344976639262 - 0.145263899385486377 * xm) * xm) * xm)) *
+                        xm)) *
+                      xm)) *
+                    xm);
+    const Pack t2 = u * u * u;
+    constexpr double cbrt2 = 1.2599210498948731648, square_cbrt2 = 1.5874010519681994748;
+    const hn::Vec<D> q = hn::Trunc(hn::Div(xe, hn::Set(d, 3.0)));  // xe / 3 (exact: xe/3.0 never rounds past an integer)
+    const hn::Vec<D> r = hn::Sub(xe, hn::Mul(q, hn::Set(d, 3.0)));  // xe % 3, in −2 … 2
+    hn::Vec<D> factor = hn::Set(d, 1.0);
+    factor = hn::IfThenElse(hn::Eq(r, hn::Set(d, -2.0)), hn::Set(d, 1.0 / square_cbrt2), factor);
+    factor = hn::IfThenElse(hn::Eq(r, hn::Set(d, -1.0)), hn::Set(d, 1.0 / cbrt2), factor);
+    factor = hn::IfThenElse(hn::Eq(r, hn::Set(d, 1.0)), hn::Set(d, cbrt2), factor);
+    factor = hn::IfThenElse(hn::Eq(r, hn::Set(d, 2.0)), hn::Set(d, square_cbrt2), factor);
+    const Pack ym = u * (t2 + 2.0 * xm) / (2.0 * t2 + xm) * Pack(factor);
+    // ldexp: xe / 3 added to the exponent bits.
+    const auto shift = hn::ShiftLeft<52>(hn::BitCast(du, hn::ConvertTo(di, q)));
+    return Pack(hn::BitCast(d, hn::Add(hn::BitCast(du, ym.v), shift)));
+}
 
 template <class F, class... V, std::size_t... I>
 inline void call_lane(F& f, double (&lanes)[sizeof...(V)][max_lanes], std::size_t j, std::index_sequence<I...>) {
@@ -155,16 +193,16 @@ HWY_INLINE void store3(const Triple<Pack>& v, double* base, std::int64_t stride,
     store(v.z, base + 2, stride, i, n);
 }
 
-// The vector path runs a law bare or with damping, the tangential spring or both: Composite<Law, Effects,
-// rolling_none> (kernels/composite.hpp), whose state is the law's slots, then the spring's. Its update is
-// Composite::update's, step for step: the law, the dashpot on the law's force and stiffness, the spring on the
-// law's contact radius and the damped force.
+// The vector path runs a law bare or with damping, the tangential spring, adhesion, or any of them together:
+// Composite<Law, Effects, rolling_none> (kernels/composite.hpp), whose state is the law's slots, then the
+// spring's, then adhesion's. Its update is Composite::update's, step for step: the law, adhesion on the law's
+// response, the dashpot on that force and stiffness, the spring on its contact radius and the damped force.
 template <class Law, std::int32_t Effects>
 struct Layout {
     using C = Composite<Law, Effects, rolling_none>;
-    static constexpr bool damped = C::has_damping, tangential = C::has_tangential;
-    static_assert(!C::has_rolling && !C::has_adhesion, "rolling and adhesion stay on the scalar kernel");
-    static constexpr int spring_slots = C::state_size - Law::state_size;
+    static constexpr bool damped = C::has_damping, tangential = C::has_tangential, adhesive = C::has_adhesion;
+    static_assert(!C::has_rolling, "rolling stays on the scalar kernel");
+    static constexpr int spring_slots = tangential ? TangentialSpring::state_size : 0;
 };
 
 // The fast validation pass (batch.hpp's contact_inputs_valid and effect_input_rules, the composite's state_valid)
@@ -177,6 +215,7 @@ template <class Law, std::int32_t Effects>
     const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(d));
     std::array<Pack, Law::state_size> s;
     std::array<Pack, L::spring_slots> spring;
+    std::array<Pack, Adhesion::state_size> adhesion_slots;
     PackMask valid{hn::FirstN(d, hn::Lanes(d))};
     for (std::int64_t i = 0; i < b.count; i += lanes) {
         const std::int64_t n = std::min(lanes, b.count - i);
@@ -196,6 +235,11 @@ template <class Law, std::int32_t Effects>
                     normal_valid(load3(b.normal, b.normal_stride, i, n)) &
                     increment_valid(load3(b.tangential_increment, b.tangential_increment_stride, i, n));
         }
+        if constexpr (L::adhesive) {
+            load_slots(b, L::C::adhesion_offset, i, n, adhesion_slots);
+            for (const Pack& slot : adhesion_slots) valid = valid & effect_slot_valid(slot);
+            valid = valid & Adhesion::state_valid(radius, adhesion_slots, 0);
+        }
     }
     return hn::AllTrue(d, valid.m);
 }
@@ -208,16 +252,32 @@ template <class Law, std::int32_t Effects>
     const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(D()));
     std::array<Pack, Law::state_size> s;
     std::array<Pack, L::spring_slots> spring;
+    std::array<Pack, Adhesion::state_size> adhesion_slots;
     for (std::int64_t i = 0; i < b.count; i += lanes) {
         const std::int64_t n = std::min(lanes, b.count - i);
         load_slots(b, 0, i, n, s);
-        const LaneResponse<Pack> r = Law::update_lanes(p, load(b.effective_radius, b.effective_radius_stride, i, n),
-                                                       load(b.overlap, b.overlap_stride, i, n), s);
+        const Pack radius = load(b.effective_radius, b.effective_radius_stride, i, n);
+        const Pack overlap = load(b.overlap, b.overlap_stride, i, n);
+        LaneResponse<Pack> r = Law::update_lanes(p, radius, overlap, s);
         store_slots(s, b, 0, i, n);
+        if constexpr (L::adhesive) {
+            load_slots(b, L::C::adhesion_offset, i, n, adhesion_slots);
+            r = Adhesion::update_lanes(e, p.pair.effective_modulus, r, overlap, radius, adhesion_slots, [&](Pack at) {
+                std::array<Pack, Law::state_size> fresh;  // the law's loading curve: from a fresh state
+                fresh.fill(Pack(0.0));
+                return Law::update_lanes(p, radius, at, fresh);
+            });
+            store_slots(adhesion_slots, b, L::C::adhesion_offset, i, n);
+        }
         Pack force = r.force;
-        if constexpr (L::damped)
-            force = damped_normal_force_lanes(e, r.force, r.stiffness, load(b.effective_mass, b.effective_mass_stride, i, n),
-                                              load(b.overlap_rate, b.overlap_rate_stride, i, n));
+        if constexpr (L::damped) {
+            const Pack mass = load(b.effective_mass, b.effective_mass_stride, i, n);
+            const Pack rate = load(b.overlap_rate, b.overlap_rate_stride, i, n);
+            if constexpr (L::adhesive)
+                force = damped_adhesive_force_lanes(e, r.force, r.stiffness, r.branch, mass, rate);
+            else
+                force = damped_normal_force_lanes(e, r.force, r.stiffness, mass, rate);
+        }
         if constexpr (L::tangential) {
             load_slots(b, L::C::tangential_offset, i, n, spring);
             const Triple<Pack> tangential_force = TangentialSpring::update_lanes(
@@ -253,6 +313,10 @@ VectorResult law_batch(const typename Law::Parameters& p, std::int32_t effects, 
         case damping: return validate_and_run<Law, damping>(p, e, ratio, b);
         case tangential: return validate_and_run<Law, tangential>(p, e, ratio, b);
         case damping | tangential: return validate_and_run<Law, damping | tangential>(p, e, ratio, b);
+        case adhesion: return validate_and_run<Law, adhesion>(p, e, ratio, b);
+        case adhesion | damping: return validate_and_run<Law, adhesion | damping>(p, e, ratio, b);
+        case adhesion | tangential: return validate_and_run<Law, adhesion | tangential>(p, e, ratio, b);
+        case adhesion | damping | tangential: return validate_and_run<Law, adhesion | damping | tangential>(p, e, ratio, b);
         default: return VectorResult::declined;
     }
 }

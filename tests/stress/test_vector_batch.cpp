@@ -7,7 +7,7 @@
 // kernel run the scalar kernel on every level and must agree all the same. A count that is no multiple of any
 // vector width leaves a partial last vector. A rejected batch writes nothing on any level.
 // The same with the effects the vector kernel runs (damping, with and without limit_damping, the tangential spring,
-// both): every contact with its own mass, overlap rate (approaching and separating), a unit normal that turns a
+// adhesion JKR and DMT, together): every contact with its own mass, overlap rate (approaching and separating), a unit normal that turns a
 // little every step and a tangential increment over four decades (sticking and sliding), against
 // epc_contact_update_effects; the broadcast run gives every contact the same effect inputs too (stride 0).
 #include <gtest/gtest.h>
@@ -42,12 +42,24 @@ struct EffectCase {
     const char* name;
     int32_t effects;
     bool limit_damping;
+    double surface_energy = 0.0;  // adhesion: Γ, J/m²
+    int32_t adhesion_model = 0;
 };
 const EffectCase bare{"bare", 0, false};
 const EffectCase effect_cases[] = {{"damping", EPC_EFFECT_DAMPING, false},
                                    {"damping limited", EPC_EFFECT_DAMPING, true},
                                    {"tangential", EPC_EFFECT_TANGENTIAL, false},
                                    {"damping + tangential", EPC_EFFECT_DAMPING | EPC_EFFECT_TANGENTIAL, false}};
+// Adhesion on the vector kernel: JKR and DMT, alone and with the other effects, Γ from a weak to a strong surface.
+constexpr int32_t adhesive = EPC_EFFECT_ADHESION;
+const EffectCase adhesion_cases[] = {
+    {"JKR", adhesive, false, 0.3, EPC_ADHESION_JKR},
+    {"DMT", adhesive, false, 0.3, EPC_ADHESION_DMT},
+    {"JKR weak + damping limited", adhesive | EPC_EFFECT_DAMPING, true, 0.005, EPC_ADHESION_JKR},
+    {"JKR strong + damping + tangential", adhesive | EPC_EFFECT_DAMPING | EPC_EFFECT_TANGENTIAL, false, 3.0,
+     EPC_ADHESION_JKR},
+    {"DMT + damping + tangential", adhesive | EPC_EFFECT_DAMPING | EPC_EFFECT_TANGENTIAL, false, 0.3, EPC_ADHESION_DMT},
+    {"JKR + tangential", adhesive | EPC_EFFECT_TANGENTIAL, false, 0.3, 0}};
 
 // One copy of every contact's state and outputs, advanced by epc_batch_update with one layout.
 struct Layout {
@@ -156,6 +168,8 @@ void compare_all(const stress::LawCase& c, const stress::PairCase& pair, int64_t
     config.restitution = 0.5;
     config.friction_coefficient = 0.4;
     config.limit_damping = effects.limit_damping ? 1 : 0;
+    config.surface_energy = effects.surface_energy;
+    config.adhesion_model = effects.adhesion_model;
     epc_law* raw = nullptr;
     if (epc_law_create(&config, &raw) != EPC_OK) return;  // a law may refuse a material (tests/stress, materials)
     stress::LawPtr law(raw);
@@ -197,6 +211,8 @@ void compare_all(const stress::LawCase& c, const stress::PairCase& pair, int64_t
             const double reference = stress::reference_overlap(s, R);
             const double previous = d;
             d = next_overlap(rng, d > 0 ? d : reference, reference, s.max_overlap);
+            // An adhesive contact also goes just apart, into its neck at negative overlap and past its end.
+            if ((effects.effects & EPC_EFFECT_ADHESION) && u(rng) < 0.2) d = -1e-1 * reference * std::pow(10.0, -4.0 * u(rng));
             if (broadcast && i > 0) continue;
             // A rate of the step's sign at 1e-3 to 10 m/s; a normal turned by up to about 0.1 rad; a tangential
             // increment of 1e-4 to 1 times the reference overlap, with a component along the normal.
@@ -380,6 +396,26 @@ TEST_P(VectorBatch, BroadcastEffectInputsGiveTheHandlesBits) {
     for (const EffectCase& effects : effect_cases)
         for (const auto& pair : stress::representative_pairs()) {
             compare_all(law_case(), pair, 19, steps, true, effects);
+            if (HasFatalFailure()) return;
+        }
+}
+
+TEST_P(VectorBatch, AdhesionGivesTheHandlesBitsOnRandomBranchOrder) {
+    const int steps = std::max(4, static_cast<int>(24 * stress::stress_scale()));
+    for (const EffectCase& effects : adhesion_cases)
+        for (const auto& pair : stress::representative_pairs()) {
+            compare_all(law_case(), pair, 203, steps, false, effects);
+            if (HasFatalFailure()) return;
+            compare_all(law_case(), pair, 19, steps, true, effects);
+            if (HasFatalFailure()) return;
+        }
+}
+
+TEST_P(VectorBatch, AdhesionGivesTheHandlesBitsAcrossTheMaterialGrid) {
+    const int steps = std::max(4, static_cast<int>(8 * stress::stress_scale()));
+    for (const EffectCase& effects : {adhesion_cases[0], adhesion_cases[1], adhesion_cases[3]})
+        for (const auto& pair : stress::material_grid()) {
+            compare_all(law_case(), pair, 37, steps, false, effects);
             if (HasFatalFailure()) return;
         }
 }

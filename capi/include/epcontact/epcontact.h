@@ -338,9 +338,9 @@ EPC_API int32_t epc_contact_set_state(epc_contact* contact, const double* state,
  * All inputs and the state are validated before anything is written: on failure nothing is written, the state
  * is unchanged, and the message names the first offending contact index and value.
  * Thread rule: concurrent calls on the same law are fine if their state and output arrays do not overlap.
- * Vector kernel: on x86-64 the laws hertz, thornton and rathbone, bare or with EPC_EFFECT_DAMPING and/or
- * EPC_EFFECT_TANGENTIAL, run several contacts per instruction on the best instruction set the CPU has (SSE4, AVX2
- * or AVX-512, chosen at run time); other laws, rolling resistance, adhesion and other CPUs run the scalar kernel. Both give the same bits as epc_contact_update. The
+ * Vector kernel: on x86-64 the laws hertz, thornton, rathbone, walton_braun, luding, brake, kogut_etsion and jackson_green, bare or
+ * with EPC_EFFECT_DAMPING, EPC_EFFECT_TANGENTIAL and/or EPC_EFFECT_ADHESION (JKR or DMT), run several contacts per instruction on the best
+ * instruction set the CPU has (SSE4, AVX2 or AVX-512, chosen at run time); other laws, rolling resistance and other CPUs run the scalar kernel. Both give the same bits as epc_contact_update. The
  * environment variable EPCONTACT_BATCH_KERNEL, read at every call, selects the path: "scalar" the scalar
  * kernel, "sse4", "avx2" or "avx512" at most that instruction set; unset (or any other value) the best available
  * (docs/architecture.md, "The vector batch kernel").

@@ -54,6 +54,7 @@
 
 #include "epcontact/core/effects/effects.hpp"
 #include "epcontact/core/error.hpp"
+#include "epcontact/core/kernels/lanes.hpp"
 #include "epcontact/core/laws/hertz.hpp"
 #include "epcontact/core/response.hpp"
 
@@ -97,58 +98,66 @@ inline double positive_cbrt(double x) {
     return r;
 }
 
-// std::fmax and std::fmin, inlined with their results in every case (the larger or smaller; the other argument if
-// one is NaN; b when they compare equal, as x86-64's maxsd and minsd, which libm's fmax and fmin use): for the generic
-// x86-64 build the compiler calls libm for them.
-inline double larger(double a, double b) { return a > b || std::isnan(b) ? a : b; }
-inline double smaller(double a, double b) { return a < b || std::isnan(b) ? a : b; }
+// The adhesion update is lane-generic (kernels/lanes.hpp): written once over T, run with T = double by the handle
+// and the scalar batch kernel, and with T = a SIMD vector by the vector batch kernel (core/src/vector_batch.cpp),
+// which gives the same bits: its only operations beyond + − × ÷ and √ are the cube root, whose vector form
+// computes glibc's algorithm step for step (positive_cbrt there), and libm's expm1/log1p, called lane by lane
+// (where_each). Branches are masks; any(mask) lets one contact skip the branches it is not on.
+
+// larger_of and smaller_of (kernels/lanes.hpp) are the lane-generic larger and smaller.
+
+// Whether some lane of the mask holds, for a loop that ends when every lane is done (a vector's any() is always
+// true, kernels/lanes.hpp): the vector kernel's Pack has its own overload.
+inline bool some_lane(bool mask) { return mask; }
 
 // One JKR contact of curvature radius R at overlap δ (measured from where its elastic curve starts).
+template <class T>
 struct JkrPoint {
-    bool in_contact = false;
-    double root = 0.0; // t = √(a/a_s)
-    double force = 0.0;
-    double stiffness = 0.0; // dF/dδ along the curve (negative beyond the largest pull)
-    double contact_radius = 0.0;
+    mask_t<T> in_contact;
+    T root;           // t = √(a/a_s)
+    T scale;          // δ_s
+    T force;
+    T stiffness;      // dF/dδ along the curve (negative beyond the largest pull)
+    T contact_radius;
 };
 
 // y_f = −3/4^{4/3}: the end of the JKR curve under overlap control, in units of δ_s (derived, see above).
 inline double jkr_separation_overlap_scaled() { return -0.75 * std::cbrt(0.25); }
 
 // δ_s = (2π w/E*)^{2/3} R^{1/3}: the overlap scale of a JKR contact.
-inline double jkr_overlap_scale(double effective_modulus, double work_of_adhesion, double radius) {
+template <class T>
+T jkr_overlap_scale(double effective_modulus, double work_of_adhesion, T radius) {
     const double r = 2.0 * M_PI * work_of_adhesion / effective_modulus;
     return positive_cbrt(r * r * radius);
 }
 
 // The JKR contact at overlap δ; `attached` says whether it already existed (then it persists down to δ_f, else it
-// forms only at δ ≥ 0).
-inline JkrPoint jkr_point(double effective_modulus, double work_of_adhesion, double radius, double overlap,
-                          bool attached) {
-    JkrPoint p;
-    const double scale = jkr_overlap_scale(effective_modulus, work_of_adhesion, radius);
-    const double y = overlap / scale;
-    if (!(y >= 0.0 || (attached && y >= jkr_separation_overlap_scaled()))) return p;
-    double t;
-    if (y > 1e30) {
-        t = std::sqrt(std::sqrt(y)); // t⁴ = y + t: the correction t/(4y) is below double precision
-    } else {
+// forms only at δ ≥ 0). Lanes out of contact hold no meaningful values (the caller selects the bare response).
+template <class T>
+JkrPoint<T> jkr_point(double effective_modulus, double work_of_adhesion, T radius, T overlap, mask_t<T> attached) {
+    JkrPoint<T> p;
+    p.scale = jkr_overlap_scale(effective_modulus, work_of_adhesion, radius);
+    const T y = overlap / p.scale;
+    p.in_contact = (y >= 0.0) | (attached & (y >= jkr_separation_overlap_scaled()));
+    if (!any(p.in_contact)) return p;
+    const mask_t<T> huge = y > 1e30;
+    T t = root(root(y)); // t⁴ = y + t: the correction t/(4y) is below double precision
+    if (any(!huge)) {
         // m³ + y m − 1/8 = 0: one real root for y ≥ y_f (its discriminant 1/256 + y³/27 ≥ 0 there).
-        const double root = std::sqrt(larger(0.0, 1.0 / 256.0 + y * y * y / 27.0));
-        const double u = positive_cbrt(1.0 / 16.0 + root), v = -y / (3.0 * u);
+        const T disc = root(larger_of(T(0.0), 1.0 / 256.0 + y * y * y / 27.0));
+        const T u = positive_cbrt(1.0 / 16.0 + disc), v = -y / (3.0 * u);
         // For y ≥ 0 u + v cancels (both ≈ √(y/3)); m (u² − uv + v²) = u³ + v³ = 1/8 does not.
-        const double m = y >= 0.0 ? 0.125 / (u * u - u * v + v * v) : u + v;
-        t = 0.5 * (std::sqrt(2.0 * m) + std::sqrt(larger(0.0, std::sqrt(2.0 / m) - 2.0 * m)));
+        const T m = choose(y >= 0.0, 0.125 / (u * u - u * v + v * v), u + v);
+        t = choose(huge, t, 0.5 * (root(2.0 * m) + root(larger_of(T(0.0), root(2.0 / m) - 2.0 * m))));
     }
-    const double t3 = t * t * t, x = t * t;
-    const double pwr = M_PI * work_of_adhesion * radius;
-    p.in_contact = true;
+    const T t3 = t * t * t, x = t * t;
+    const T pwr = M_PI * work_of_adhesion * radius;
     p.root = t;
-    p.contact_radius = x * std::sqrt(scale * radius); // a = x a_s, a_s = √(δ_s R)
+    p.contact_radius = x * root(p.scale * radius); // a = x a_s, a_s = √(δ_s R)
     p.force = pwr * ((8.0 / 3.0) * t3 * t3 - 4.0 * t3);
     // dF/dδ = (dF/dt)/(dδ/dt) = π w R (16 t⁵ − 12 t²)/(δ_s (4t³ − 1)); it tends to −∞ where the curve ends
     // (4t³ = 1), so the denominator is kept ≥ 1e-9 there: the stiffness stays finite, the force is unaffected.
-    p.stiffness = pwr * (16.0 * t3 * x - 12.0 * x) / (scale * larger(4.0 * t3 - 1.0, 1e-9));
+    p.stiffness = pwr * (16.0 * t3 * x - 12.0 * x) / (p.scale * larger_of(4.0 * t3 - 1.0, T(1e-9)));
     return p;
 }
 
@@ -159,37 +168,40 @@ inline JkrPoint jkr_point(double effective_modulus, double work_of_adhesion, dou
 // and for y ≥ 0, with ε = t^{−3} (y = t⁴(1 − ε)), the cancelling terms are taken together:
 //   G(t) − (16/15)y^{5/2} = (16/15) t⁴ q(ε)/ε² + t⁴,   q(ε) = 1 − (1 − ε)^{5/2} − (5/2)ε,
 // q/ε² by its binomial series below ε = 1/4. Large overlaps: Φ → −π w R (u + ...): the correction tends to −π w R.
-inline double jkr_correction_energy(double effective_modulus, double work_of_adhesion, double radius,
-                                    const JkrPoint& p) {
-    const double t = p.root, t4 = t * t * t * t;
+// `wanted`: the lanes whose energy is used (the series runs until each of them has converged).
+template <class T>
+T jkr_correction_energy(double work_of_adhesion, T radius, const JkrPoint<T>& p, mask_t<T> wanted) {
+    const T t = p.root, t4 = t * t * t * t;
     const double end = 0.1 * std::cbrt(0.25); // G(t_f), t_f³ = 1/4
-    double g;
-    if (t < 1.0) {
-        g = t4 * ((16.0 / 15.0) * t4 * t * t - (8.0 / 3.0) * t * t * t + 1.0);
-    } else {
-        const double eps = 1.0 / (t * t * t);
-        double q_over_eps2;
-        if (eps < 0.25) {
-            // q/ε² = −Σ_{k≥2} C(5/2, k) (−ε)^{k−2}, to k = 39. The terms shrink by more than 4 each (ε < 1/4, the
-            // binomial ratio below 1), so once one is below 2⁻⁵⁵ |sum| — less than a quarter of the sum's last bit —
-            // none of the rest can change the sum: stopping there gives the bits of the whole series.
-            double term = 1.875, sum = 0.0, power = 1.0; // C(5/2, 2) = 15/8
-            for (int k = 2; k < 40; ++k) {
-                const double add = term * power;
-                if (k > 2 && std::fabs(add) < 0x1p-55 * std::fabs(sum)) break;
-                sum -= add;
-                term *= (2.5 - k) / (k + 1.0);
-                power *= -eps;
-            }
-            q_over_eps2 = sum;
-        } else {
-            const double q = eps >= 1.0 ? -1.5 : -std::expm1(2.5 * std::log1p(-eps)) - 2.5 * eps;
-            q_over_eps2 = q / (eps * eps);
+    const mask_t<T> below_one = t < 1.0;
+    T g = t4 * ((16.0 / 15.0) * t4 * t * t - (8.0 / 3.0) * t * t * t + 1.0);
+    const mask_t<T> above = wanted & !below_one;
+    if (any(above)) {
+        const T eps = 1.0 / (t * t * t);
+        const mask_t<T> series = above & (eps < 0.25);
+        // q/ε² = −Σ_{k≥2} C(5/2, k) (−ε)^{k−2}, to k = 39. The terms shrink by more than 4 each (ε < 1/4, the
+        // binomial ratio below 1), so once one is below 2⁻⁵⁵ |sum| — less than a quarter of the sum's last bit —
+        // none of the rest can change the sum: stopping there (each lane at its own term) gives the bits of the
+        // whole series.
+        T term(1.875), sum(0.0), power(1.0); // C(5/2, 2) = 15/8
+        mask_t<T> going = series;
+        for (int k = 2; k < 40; ++k) {
+            const T add = term * power;
+            if (k > 2) going = going & !(absolute(add) < 0x1p-55 * absolute(sum));
+            if (!some_lane(going)) break;
+            sum = choose(going, sum - add, sum);
+            term = term * ((2.5 - k) / (k + 1.0));
+            power = power * -eps;
         }
-        g = t4 * ((16.0 / 15.0) * q_over_eps2 + 1.0);
+        T closed = eps;
+        where_each(above & !series, [](double& e) {
+            const double q = e >= 1.0 ? -1.5 : -std::expm1(2.5 * std::log1p(-e)) - 2.5 * e;
+            e = q / (e * e);
+        }, closed);
+        const T q_over_eps2 = choose(series, sum, closed);
+        g = choose(below_one, g, t4 * ((16.0 / 15.0) * q_over_eps2 + 1.0));
     }
-    return M_PI * work_of_adhesion * radius * jkr_overlap_scale(effective_modulus, work_of_adhesion, radius) *
-           (g - end);
+    return M_PI * work_of_adhesion * radius * p.scale * (g - end);
 }
 
 // z0 of the Tabor number: the equilibrium separation of the two surfaces, an interatomic distance (≈ 0.3–0.5 nm);
@@ -215,14 +227,15 @@ struct Adhesion {
     static constexpr double min_radius_ratio = 1e-6;
     static constexpr double max_radius_ratio = 1e6;
 
-    template <class State>
-    static bool state_valid(double effective_radius, const State& s, int offset) noexcept {
-        const double flag = s[offset + attached], radius = s[offset + unloading_radius],
-                     origin = s[offset + unloading_origin];
+    // Lane-generic (T, and a State of T).
+    template <class T, class State>
+    static mask_t<T> state_valid(T effective_radius, const State& s, int offset) noexcept {
+        const T flag = s[offset + attached], radius = s[offset + unloading_radius],
+                origin = s[offset + unloading_origin];
         return ((flag == 0.0) | (flag == 1.0)) &
                ((radius == 0.0) | ((radius >= min_radius_ratio * effective_radius) &
                                    (radius <= max_radius_ratio * effective_radius))) &
-               (std::fabs(origin) <= effective_radius);
+               (absolute(origin) <= effective_radius);
     }
     template <class State>
     static std::string state_message(double effective_radius, const State& s, int offset) {
@@ -236,108 +249,128 @@ struct Adhesion {
     }
 
     // The elastic curve (R_p, δ_p) through a point of the normal law's loading curve; R_p = 0 stands for R*.
+    template <class T>
     struct Curve {
-        double radius = 0.0, origin = 0.0;
+        T radius, origin;
     };
-    static Curve curve_through(double effective_modulus, const NormalResponse& r, double overlap,
-                               double effective_radius) {
-        Curve c;
-        if (r.branch == Branch::plastic && r.force > 0.0 && r.contact_radius > 0.0) {
-            const double a = r.contact_radius;
-            c.radius = larger(smaller((4.0 / 3.0) * effective_modulus * a * (a / r.force) * a,
-                                           max_radius_ratio * effective_radius),
-                                 min_radius_ratio * effective_radius);
-            c.origin = larger(-effective_radius, overlap - a * (a / c.radius));
-        }
-        return c;
+    template <class T>
+    static mask_t<T> yielded(const LaneResponse<T>& r) {
+        return (r.branch == T(branch_code(Branch::plastic))) & (r.force > 0.0) & (r.contact_radius > 0.0);
+    }
+    template <class T>
+    static Curve<T> curve_through(double effective_modulus, const LaneResponse<T>& r, T overlap, T effective_radius) {
+        Curve<T> c{T(0.0), T(0.0)};
+        const mask_t<T> on = yielded(r);
+        if (!any(on)) return c;
+        const T a = r.contact_radius;
+        const T radius = larger_of(smaller_of((4.0 / 3.0) * effective_modulus * a * (a / r.force) * a,
+                                              max_radius_ratio * effective_radius),
+                                   min_radius_ratio * effective_radius);
+        const T origin = larger_of(-effective_radius, overlap - a * (a / radius));
+        return Curve<T>{choose(on, radius, T(0.0)), choose(on, origin, T(0.0))};
     }
 
     // dR_p/dδ and du_m/dδ = 1 − dδ_p/dδ along the law's loading curve, by central differences of step h.
+    template <class T>
     struct CurveRates {
-        double radius = 0.0, local = 1.0;
+        T radius, local;
     };
-    template <class Virgin>
-    static CurveRates curve_rates(double effective_modulus, const ContactInput& in, double h, Virgin&& virgin) {
-        const Curve below = curve_through(effective_modulus, virgin(in.overlap - h), in.overlap - h,
-                                          in.effective_radius);
-        const Curve above = curve_through(effective_modulus, virgin(in.overlap + h), in.overlap + h,
-                                          in.effective_radius);
-        const double radius_below = below.radius > 0.0 ? below.radius : in.effective_radius;
-        const double radius_above = above.radius > 0.0 ? above.radius : in.effective_radius;
-        CurveRates r;
-        r.radius = (radius_above - radius_below) / (2.0 * h);
-        r.local = 1.0 - (above.origin - below.origin) / (2.0 * h);
-        return r;
+    template <class T, class Virgin>
+    static CurveRates<T> curve_rates(double effective_modulus, T overlap, T effective_radius, T h, Virgin&& virgin) {
+        const Curve<T> below = curve_through(effective_modulus, virgin(overlap - h), overlap - h, effective_radius);
+        const Curve<T> above = curve_through(effective_modulus, virgin(overlap + h), overlap + h, effective_radius);
+        const T radius_below = choose(below.radius > 0.0, below.radius, effective_radius);
+        const T radius_above = choose(above.radius > 0.0, above.radius, effective_radius);
+        return CurveRates<T>{(radius_above - radius_below) / (2.0 * h), 1.0 - (above.origin - below.origin) / (2.0 * h)};
     }
 
-    // DMT on the contact's elastic curve (R, its origin at local = 0), see the head of this file.
-    template <class State, class Virgin>
-    static NormalResponse dmt_update(double w, const NormalResponse& bare, const ContactInput& in, State& s,
-                                     int offset, bool moving, double radius, double local, Virgin&& virgin,
-                                     double effective_modulus) {
-        const bool in_contact = local >= 0.0;
-        s[offset + attached] = in_contact ? 1.0 : 0.0;
-        if (!in_contact) return bare;
-        NormalResponse out = bare;
-        // Φ(u; R) = −2π w R u from the end of the curve (u = 0): its slope −2π w R is the pull on a fixed curve.
-        double correction = -2.0 * M_PI * w * radius;
-        const double h = 1e-6 * in.overlap;
-        if (moving && h > 0.0 && in.overlap - h < in.overlap && in.overlap + h > in.overlap) {
-            // Loading beyond yield: dΦ(u_m(δ); R_p(δ))/dδ = −2π w (R_p du_m/dδ + u_m dR_p/dδ).
-            const CurveRates rate = curve_rates(effective_modulus, in, h, virgin);
-            correction = -2.0 * M_PI * w * (radius * rate.local + local * rate.radius);
-        }
-        out.force = bare.force + correction;
-        out.contact_radius = std::sqrt(radius * local); // Hertz's on the curve: DMT does not deform the contact
-        if (out.branch == Branch::separated)
-            out.branch = s[offset + unloading_radius] > 0.0 ? Branch::unloading : Branch::elastic;
-        return out;
+    // The branch of an adhesive contact: a law's "separated" (below its residual overlap) is unloading (yielded)
+    // or elastic while adhesion holds it.
+    template <class T>
+    static T held_branch(T branch, T stored) {
+        return choose(branch == T(branch_code(Branch::separated)),
+                      choose(stored > 0.0, T(branch_code(Branch::unloading)), T(branch_code(Branch::elastic))), branch);
     }
 
-    // `bare` is the normal law's response at in.overlap, after its own update; `virgin(δ)` is the law's response
-    // at δ from a fresh state (its loading curve), read on the loading branch only.
-    template <class State, class Virgin>
-    static NormalResponse update(const EffectParameters& e, double effective_modulus, const NormalResponse& bare,
-                                 const ContactInput& in, State& s, int offset, Virgin&& virgin) {
+    // `bare` is the normal law's response at `overlap`, after its own update; `virgin(δ)` is the law's response at δ
+    // from a fresh state (its loading curve), read on the loading branch only; s: adhesion's three slots.
+    // Lane-generic: with T = double the handle's and the scalar batch kernel's update, with a SIMD vector the
+    // vector kernel's (the same bits).
+    template <class T, class State, class Virgin>
+    static LaneResponse<T> update_lanes(const EffectParameters& e, double effective_modulus, const LaneResponse<T>& bare,
+                                        T overlap, T effective_radius, State& s, Virgin&& virgin) {
         const double w = e.work_of_adhesion;
         // A new maximum of a yielded contact moves the elastic curve; an elastic contact's curve is Hertz on R*.
-        const bool moving = bare.branch == Branch::plastic && bare.force > 0.0 && bare.contact_radius > 0.0;
-        if (bare.branch == Branch::elastic || moving) {
-            const Curve c = curve_through(effective_modulus, bare, in.overlap, in.effective_radius);
-            s[offset + unloading_radius] = c.radius;
-            s[offset + unloading_origin] = c.origin;
+        const mask_t<T> moving = yielded(bare);
+        const mask_t<T> through = (bare.branch == T(branch_code(Branch::elastic))) | moving;
+        if (any(through)) {
+            const Curve<T> c = curve_through(effective_modulus, bare, overlap, effective_radius);
+            s[unloading_radius] = choose(through, c.radius, s[unloading_radius]);
+            s[unloading_origin] = choose(through, c.origin, s[unloading_origin]);
         }
-        const double stored = s[offset + unloading_radius];
-        const double radius = stored > 0.0 ? stored : in.effective_radius;
-        const double local = in.overlap - s[offset + unloading_origin];
-        if (e.dmt) return dmt_update(w, bare, in, s, offset, moving, radius, local, virgin, effective_modulus);
-        const JkrPoint jkr = jkr_point(effective_modulus, w, radius, local, s[offset + attached] != 0.0);
-        s[offset + attached] = jkr.in_contact ? 1.0 : 0.0;
-        if (!jkr.in_contact) return bare;
-        NormalResponse out = bare;
-        const NormalResponse hertz = local > 0.0 ? hertz_response(effective_modulus, radius, local, Branch::elastic)
-                                                 : NormalResponse{};
-        double correction = jkr.force - hertz.force, correction_stiffness = jkr.stiffness - hertz.stiffness;
+        const T stored = s[unloading_radius];
+        const T radius = choose(stored > 0.0, stored, effective_radius);
+        const T local = overlap - s[unloading_origin];
         // The central differences need a step that moves the overlap: at subnormal overlaps 1e-6 δ rounds to 0
         // (0/0), and there the correction's energy is nothing anyway, so the curve is taken as not moving.
-        const double h = 1e-6 * in.overlap;
-        if (moving && h > 0.0 && in.overlap - h < in.overlap && in.overlap + h > in.overlap) {
+        const T h = 1e-6 * overlap;
+        const mask_t<T> rated = moving & (h > 0.0) & (overlap - h < overlap) & (overlap + h > overlap);
+        LaneResponse<T> out = bare;
+        if (e.dmt) {
+            // DMT on the contact's elastic curve (R, its origin at local = 0), see the head of this file.
+            const mask_t<T> in_contact = local >= 0.0;
+            s[attached] = choose(in_contact, T(1.0), T(0.0));
+            if (!any(in_contact)) return bare;
+            // Φ(u; R) = −2π w R u from the end of the curve (u = 0): its slope −2π w R is the pull on a fixed curve.
+            T correction = -2.0 * M_PI * w * radius;
+            if (any(rated)) {
+                // Loading beyond yield: dΦ(u_m(δ); R_p(δ))/dδ = −2π w (R_p du_m/dδ + u_m dR_p/dδ).
+                const CurveRates<T> rate = curve_rates(effective_modulus, overlap, effective_radius, h, virgin);
+                correction = choose(rated, -2.0 * M_PI * w * (radius * rate.local + local * rate.radius), correction);
+            }
+            out.force = choose(in_contact, bare.force + correction, bare.force);
+            // Hertz's on the curve: DMT does not deform the contact
+            out.contact_radius = choose(in_contact, root(radius * local), bare.contact_radius);
+            out.branch = choose(in_contact, held_branch(bare.branch, stored), bare.branch);
+            return out;
+        }
+        const JkrPoint<T> jkr = jkr_point(effective_modulus, w, radius, local, !(s[attached] == 0.0));
+        s[attached] = choose(jkr.in_contact, T(1.0), T(0.0));
+        if (!any(jkr.in_contact)) return bare;
+        const mask_t<T> positive = local > 0.0;
+        const HertzTerms<T> hertz = hertz_terms(effective_modulus, radius, local);
+        T correction = jkr.force - choose(positive, hertz.force, T(0.0));
+        T correction_stiffness = jkr.stiffness - choose(positive, hertz.stiffness, T(0.0));
+        if (any(rated)) {
             // Loading: the force is the derivative of the adhesive energy Φ(u_m(δ); R_p(δ)) of the curve through the
             // current maximum, dΦ/dδ = (F_JKR − F_Hertz) du_m/dδ + ∂Φ/∂R dR_p/dδ with ∂Φ/∂R = (4Φ − u F)/(3R)
             // (Φ = π w R δ_s φ(u/δ_s), δ_s ∝ R^{1/3}), the rates by central differences along the law's own
             // loading curve. So the work adhesion does on approach is exactly the energy of the curve the contact
             // unloads along: no closed cycle gains energy.
-            const CurveRates rate = curve_rates(effective_modulus, in, h, virgin);
-            const double energy = jkr_correction_energy(effective_modulus, w, radius, jkr);
-            correction =
-                correction * rate.local + (4.0 * energy - local * correction) / (3.0 * radius) * rate.radius;
-            correction_stiffness *= rate.local;
+            const CurveRates<T> rate = curve_rates(effective_modulus, overlap, effective_radius, h, virgin);
+            const T energy = jkr_correction_energy(w, radius, jkr, rated);
+            correction = choose(rated,
+                                correction * rate.local + (4.0 * energy - local * correction) / (3.0 * radius) * rate.radius,
+                                correction);
+            correction_stiffness = choose(rated, correction_stiffness * rate.local, correction_stiffness);
         }
-        out.force = bare.force + correction;
-        out.stiffness = bare.stiffness + correction_stiffness;
-        out.contact_radius = jkr.contact_radius;
-        if (out.branch == Branch::separated) out.branch = stored > 0.0 ? Branch::unloading : Branch::elastic;
+        out.force = choose(jkr.in_contact, bare.force + correction, bare.force);
+        out.stiffness = choose(jkr.in_contact, bare.stiffness + correction_stiffness, bare.stiffness);
+        out.contact_radius = choose(jkr.in_contact, jkr.contact_radius, bare.contact_radius);
+        out.branch = choose(jkr.in_contact, held_branch(bare.branch, stored), bare.branch);
         return out;
+    }
+
+    // The one-contact update (composite.hpp): the lane-generic update with T = double on the composite's state.
+    template <class State, class Virgin>
+    static NormalResponse update(const EffectParameters& e, double effective_modulus, const NormalResponse& bare,
+                                 const ContactInput& in, State& s, int offset, Virgin&& virgin) {
+        std::array<double, state_size> own{s[offset + attached], s[offset + unloading_radius], s[offset + unloading_origin]};
+        const LaneResponse<double> r = update_lanes(
+            e, effective_modulus, to_lanes(bare), in.overlap, in.effective_radius, own,
+            [&](double overlap) { return to_lanes(virgin(overlap)); });
+        for (int k = 0; k < state_size; ++k) s[offset + k] = own[k];
+        return to_response(r);
     }
 };
 

@@ -39,11 +39,19 @@ inline double damped_normal_force(const EffectParameters& e, const NormalRespons
 // With adhesion the force may pull: the dashpot acts while the contact exists (branch not separated), on the tangent
 // stiffness where it is positive (beyond the largest JKR pull it is negative: no damping there), and
 // limit_damping keeps the total no more tensile than the adhesive force itself (ours).
+// Lane-generic; `branch` is the adhesive response's branch code.
+template <class T>
+T damped_adhesive_force_lanes(const EffectParameters& e, T force, T stiffness, T branch, T effective_mass,
+                              T overlap_rate) {
+    const T viscous = e.damping_factor * root(larger_of(stiffness, T(0.0))) * root(effective_mass) * overlap_rate;
+    const T total = force + viscous;
+    return choose(branch == T(branch_code(Branch::separated)), T(0.0),
+                  e.limit_damping ? larger_of(smaller_of(force, T(0.0)), total) : total);
+}
+
 inline double damped_adhesive_force(const EffectParameters& e, const NormalResponse& normal, const ContactInput& in) {
-    if (normal.branch == Branch::separated) return 0.0;
-    const double viscous =
-        e.damping_factor * std::sqrt(std::fmax(normal.stiffness, 0.0)) * std::sqrt(in.effective_mass) * in.overlap_rate;
-    return e.limit_damping ? std::fmax(std::fmin(normal.force, 0.0), normal.force + viscous) : normal.force + viscous;
+    return damped_adhesive_force_lanes(e, normal.force, normal.stiffness, branch_code(normal.branch), in.effective_mass,
+                                       in.overlap_rate);
 }
 
 }  // namespace epcontact

@@ -65,6 +65,22 @@ struct LaneResponse {
 
 constexpr double branch_code(Branch b) { return static_cast<double>(static_cast<std::int32_t>(b)); }
 
+inline LaneResponse<double> to_lanes(const NormalResponse& r) {
+    return LaneResponse<double>{r.force, r.stiffness, r.contact_radius, branch_code(r.branch)};
+}
+
+// std::fmax and std::fmin, lane-generic and inlined, with their results in every case (the larger or smaller; the
+// other argument if one is NaN; b when they compare equal, as x86-64's maxsd and minsd, which libm's fmax and fmin
+// use): for the generic x86-64 build the compiler calls libm for them.
+template <class T>
+T larger_of(T a, T b) {
+    return choose((a > b) | !(b == b), a, b);
+}
+template <class T>
+T smaller_of(T a, T b) {
+    return choose((a < b) | !(b == b), a, b);
+}
+
 inline NormalResponse to_response(const LaneResponse<double>& r) {
     return NormalResponse{r.force, r.stiffness, r.contact_radius, static_cast<Branch>(static_cast<std::int32_t>(r.branch))};
 }

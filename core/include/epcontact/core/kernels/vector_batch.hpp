@@ -38,7 +38,7 @@ enum class VectorResult { declined, invalid, done };
 
 // On the requested level: the vector validation pass over every contact (the fast rules of batch.hpp and the
 // composite's state_valid, lane-generic) and, only if all are valid, the vector kernel. `effects`: 0, damping,
-// tangential or both (any other set declines). The view's shape must have been checked.
+// the tangential spring, adhesion, or any of them together (rolling declines). The view's shape must have been checked.
 VectorResult vector_batch(const Hertz::Parameters& p, std::int32_t effects, const EffectParameters& e,
                           double max_overlap_ratio, const BatchView& b);
 VectorResult vector_batch(const Thornton::Parameters& p, std::int32_t effects, const EffectParameters& e,
@@ -58,10 +58,11 @@ VectorResult vector_batch(const JacksonGreen::Parameters& p, std::int32_t effect
 
 // The effects of composite C as the bit set vector_batch takes.
 template <class C>
-constexpr std::int32_t vector_effects = (C::has_damping ? damping : 0) | (C::has_tangential ? tangential : 0);
+constexpr std::int32_t vector_effects =
+    (C::has_damping ? damping : 0) | (C::has_tangential ? tangential : 0) | (C::has_adhesion ? adhesion : 0);
 
-// A composite has a vector kernel if its law has a vector_batch overload above and it has no effect but damping
-// and the tangential spring (rolling resistance and adhesion stay on the scalar kernel).
+// A composite has a vector kernel if its law has a vector_batch overload above and it has no rolling resistance
+// (which stays on the scalar kernel): bare, or with damping, the tangential spring and adhesion (JKR or DMT).
 template <class C, class Parameters, class = void>
 struct has_vector_batch : std::false_type {};
 template <class C, class Parameters>
@@ -69,6 +70,6 @@ struct has_vector_batch<C, Parameters,
                         std::void_t<decltype(vector_batch(std::declval<const Parameters&>(), 0,
                                                           std::declval<const EffectParameters&>(), 0.0,
                                                           std::declval<const BatchView&>()))>>
-    : std::bool_constant<!C::has_rolling && !C::has_adhesion> {};
+    : std::bool_constant<!C::has_rolling> {};
 
 }  // namespace epcontact
