@@ -19,13 +19,15 @@
 //    (RathbonePairs test): loading 2.63 % raw, unloading 2.60 % of F_max, residual 0.48 % at ρ ≈ 0.78. So δ_max
 //    within 1.5 % (2.63 %/2.2 = 1.2 % expected) and e within 3 %, the target (shape 2.6 %/0.43 → 3 % in e, residual
 //    0.48 % × 3.5 → 0.85 % in e). Measured: e −0.51 … +0.60 %, δ_max −0.11 … +0.43 %.
-//  * hard_on_soft_r1 (an elastic sphere 20× stiffer on a soft one of E/σ_y 100): the present mapping is up to 11 %
-//    below the FEM at large overlap (loading −3.4, −7.8, −11 % at 50, 100, 150 δ_y). Up to the 20 δ_y cycle its static
-//    errors are loading 0.93 %, unloading 2.18 % of F_max, residual 3.2 % at ρ = 0.26 and 2.4 % at ρ = 0.52
-//    (bench/force_errors.py on the case cut after 20 δ_y): δ_max within 1 % (0.4 % expected), e within 3 % (shape
-//    2.5 %, residual 1.3 % in e). The maxima 5 and 20 δ_y are asserted (measured e −0.40 %, −1.86 %; δ_max +0.01 %,
-//    −0.06 %); 50, 100 and 150 δ_y are printed (e −4.6, −8.6, −13.6 %; δ_max +0.6, +2.2, +3.9 %): what the pair rule
-//    still has to fix.
+//  * the hard-on-soft pairs (an elastic sphere 20× stiffer on a soft one): hard_on_soft_r1 and hard_on_soft_r4
+//    (E/σ_y 100, equal radii and the soft sphere 4× larger; the fit cases of rathbone's pair rule) and
+//    hard_on_soft_r2_e300 (E/σ_y 300, the soft sphere 2× larger; held out). With the pair rule rathbone's static
+//    errors are loading 3.5–3.8 %, unloading 3.0–3.4 % of F_max, residual 1.0–1.4 % (RathbonePairs tests): δ_max
+//    within 1.5 % (3.8 %/2.2 = 1.7 % at worst, less where the loading error is below its maximum) and e within 3 %,
+//    the target (shape 3.4 %/0.43 would allow more, but the unloading error sits near δ_m, where it is a small part of
+//    the recovered work). Measured, 5 … 150 δ_y: e −0.06 … −2.59 % (r1), −2.81 … +0.14 % (r4), −2.15 … −0.05 %
+//    (r2_e300, held out); δ_max within 0.8, 1.1, 0.7 %. The plain mapping (pair_rule = 1) gave e −13.6 % on r1 at
+//    150 δ_y.
 //  * a pair not listed: printed only, until its static errors are measured.
 // For every impact, whatever the law's accuracy: the DEM's energy balance against the law's own quasi-static curve
 // (1e-5 of the impact energy), equal and opposite forces (momentum 1e-12 of m* v), the relative motion depending
@@ -74,7 +76,9 @@ struct PairBound {
 };
 const PairBound kPairBounds[] = {
     {"same_r1_e300", 150.0, 0.015, 0.03},
-    {"hard_on_soft_r1", 20.0, 0.01, 0.03},
+    {"hard_on_soft_r1", 150.0, 0.015, 0.03},
+    {"hard_on_soft_r4", 150.0, 0.015, 0.03},
+    {"hard_on_soft_r2_e300", 150.0, 0.015, 0.03},
 };
 
 const PairBound* bound_of(const std::string& tag) {
