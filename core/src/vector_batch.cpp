@@ -99,23 +99,15 @@ inline Pack positive_cbrt(Pack x) {
                                   hn::IfThenElseZero(subnormal, hn::Set(d, 54.0)));
     bits = hn::Or(hn::And(bits, hn::Set(du, 0x000fffffffffffffULL)), hn::Set(du, 1022ULL << 52));
     const Pack xm(hn::BitCast(d, bits));
-    const Pack u = 0.354895765043919860 +
-                   ((1.50819193781584896 +
-                     ((-2.11499494167371287 +
-                       ((2.44693122563534430 +
-                         ((-1.83469277483613086 + (0.784932344976639262 - 0.145263899385486377 * xm) * xm) * xm)) *
-                        xm)) *
-                      xm)) *
-                    xm);
+    const Pack u = cbrt_seed(xm);
     const Pack t2 = u * u * u;
-    constexpr double cbrt2 = 1.2599210498948731648, square_cbrt2 = 1.5874010519681994748;
     const hn::Vec<D> q = hn::Trunc(hn::Div(xe, hn::Set(d, 3.0)));  // xe / 3 (exact: xe/3.0 never rounds past an integer)
     const hn::Vec<D> r = hn::Sub(xe, hn::Mul(q, hn::Set(d, 3.0)));  // xe % 3, in −2 … 2
     hn::Vec<D> factor = hn::Set(d, 1.0);
-    factor = hn::IfThenElse(hn::Eq(r, hn::Set(d, -2.0)), hn::Set(d, 1.0 / square_cbrt2), factor);
-    factor = hn::IfThenElse(hn::Eq(r, hn::Set(d, -1.0)), hn::Set(d, 1.0 / cbrt2), factor);
-    factor = hn::IfThenElse(hn::Eq(r, hn::Set(d, 1.0)), hn::Set(d, cbrt2), factor);
-    factor = hn::IfThenElse(hn::Eq(r, hn::Set(d, 2.0)), hn::Set(d, square_cbrt2), factor);
+    factor = hn::IfThenElse(hn::Eq(r, hn::Set(d, -2.0)), hn::Set(d, 1.0 / cbrt_square_2), factor);
+    factor = hn::IfThenElse(hn::Eq(r, hn::Set(d, -1.0)), hn::Set(d, 1.0 / cbrt_2), factor);
+    factor = hn::IfThenElse(hn::Eq(r, hn::Set(d, 1.0)), hn::Set(d, cbrt_2), factor);
+    factor = hn::IfThenElse(hn::Eq(r, hn::Set(d, 2.0)), hn::Set(d, cbrt_square_2), factor);
     const Pack ym = u * (t2 + 2.0 * xm) / (2.0 * t2 + xm) * Pack(factor);
     // ldexp: xe / 3 added to the exponent bits.
     const auto shift = hn::ShiftLeft<52>(hn::BitCast(du, hn::ConvertTo(di, q)));

@@ -60,6 +60,21 @@
 
 namespace epcontact {
 
+// glibc's cbrt (sysdeps/ieee754/dbl-64/s_cbrt.c): the polynomial first guess of ∛m for the mantissa m in [0.5, 1),
+// in its evaluation order, and ∛2, ∛4 for the exponent's remainder; one place for the scalar cube root below and the
+// vector one (core/src/vector_batch.cpp). Lane-generic (kernels/lanes.hpp).
+template <class T>
+inline T cbrt_seed(T m) {
+    return 0.354895765043919860 +
+           ((1.50819193781584896 +
+             ((-2.11499494167371287 +
+               ((2.44693122563534430 + ((-1.83469277483613086 + (0.784932344976639262 - 0.145263899385486377 * m) * m) * m)) *
+                m)) *
+              m)) *
+            m);
+}
+inline constexpr double cbrt_2 = 1.2599210498948731648, cbrt_square_2 = 1.5874010519681994748;
+
 // The cube root of a finite x > 0 with the bits of glibc's cbrt: its algorithm (sysdeps/ieee754/dbl-64/s_cbrt.c:
 // frexp, the same polynomial and Halley step in the same order, ldexp), with frexp and ldexp done on the exponent
 // bits. Inlined because libm's cbrt, with its frexp, ldexp and scalbn calls, was half of an elastic JKR step's
@@ -79,17 +94,9 @@ inline double positive_cbrt(double x) {
     bits = (bits & 0x000fffffffffffffULL) | (1022ULL << 52);
     double xm;
     std::memcpy(&xm, &bits, sizeof xm);
-    const double u = 0.354895765043919860 +
-                     ((1.50819193781584896 +
-                       ((-2.11499494167371287 +
-                         ((2.44693122563534430 +
-                           ((-1.83469277483613086 + (0.784932344976639262 - 0.145263899385486377 * xm) * xm) * xm)) *
-                          xm)) *
-                        xm)) *
-                      xm);
+    const double u = cbrt_seed(xm);
     const double t2 = u * u * u;
-    constexpr double cbrt2 = 1.2599210498948731648, square_cbrt2 = 1.5874010519681994748;
-    constexpr double factor[5] = {1.0 / square_cbrt2, 1.0 / cbrt2, 1.0, cbrt2, square_cbrt2};
+    constexpr double factor[5] = {1.0 / cbrt_square_2, 1.0 / cbrt_2, 1.0, cbrt_2, cbrt_square_2};
     const double ym = u * (t2 + 2.0 * xm) / (2.0 * t2 + xm) * factor[2 + xe % 3];
     std::memcpy(&bits, &ym, sizeof bits);
     bits += static_cast<std::uint64_t>(static_cast<std::int64_t>(xe / 3)) << 52;
