@@ -47,8 +47,10 @@ emulation does (force factor on the plain force, the turning state rewritten for
 slope bound on rho, which the law would apply after the scaling, is not emulated: it does not act at the FEM's
 maxima of 5 delta_y and above). Scores: bench/force_errors.py (per branch, worst over the FEM path) against the
 targets loading 3 %, residual overlap 4 %, unloading and re-loading 3 % of F_max; fits minimise the largest
-error/target over the fit-role pairs with iota > 0 (plus 0.05 times the mean, as tie-breaker). The held-out pairs
-are scored only with --holdout, for the chosen rule.
+error/target over the fit-role pairs with iota > 0 (plus 0.05 times the mean, as tie-breaker). For the fit pairs it
+also prints the quasi-static restitution e = sqrt(W_unl/W_load) at each FEM maximum, the FEM's (the reference of
+tests/dem/test_dem_pairs.cpp) and that of the plain mapping, today's rule and the chosen one. The held-out pairs are
+scored only with --holdout, for the chosen rule.
 """
 import argparse
 import os
@@ -261,7 +263,8 @@ def fit(study, free, fixed, start, maxfev=300):
 
 # Every candidate tried, in the order tried: (label, what it is, free parameters of its fit, the parameters found).
 # "-" as free: not fitted (the values given). The table main() prints is computed from these parameters; --refit
-# re-runs each fit from them (Nelder-Mead, about 300 evaluations of the three fit pairs each).
+# re-runs each fit from them (Nelder-Mead, 120-300 evaluations of the three fit pairs each: 2-5 minutes a form on a
+# loaded machine).
 FORMS = [
     ("plain", "the plain mapping (pair_rule = 1)", "-", {}),
     ("today", "today's rule, k and n of rathbone_pair_rule.hpp (fitted on the two E-ratio-20 pairs)", "-",
@@ -308,6 +311,53 @@ FORMS = [
 CHOSEN = "H8"
 
 
+def fem_restitution(case):
+    """[(delta_m/delta_y, e)] of the FEM's quasi-static energy balance at each maximum that is fully unloaded:
+    e = sqrt(W_unl/W_load), W_load the work of the virgin (loading-row) curve up to delta_m, W_unl that its
+    unloading branch returns (the reference of tests/dem/test_dem_pairs.cpp)."""
+    phase = np.array(case.phase)
+    virgin = phase == "loading"
+    dv, fv = case.overlap[virgin], case.force[virgin]
+    out = []
+    for name, start, stop in case.segments():
+        if name != "unloading":
+            continue
+        top = case.peak_row(start)
+        d, f = case.overlap[top:stop], case.force[top:stop]
+        if f[-1] > 1e-6 * f[0]:
+            continue                                 # a partial unloading
+        dm = float(d[0])
+        grid = np.linspace(0.0, dm, 4001)
+        w_load = np.trapz(np.interp(grid, np.concatenate(([0.0], dv)), np.concatenate(([0.0], fv))), grid)
+        out.append((dm / case.delta_y, float(np.sqrt(-np.trapz(f, d) / w_load)), dm))
+    return out
+
+
+def law_restitution(law, case, peak):
+    """e = sqrt(W_unl/W_load) of a law (an emulated rule) loaded from zero to peak and unloaded to zero."""
+    contact = law.contact(case.R)
+    d = np.linspace(0.0, peak, 4001)
+    w_load = np.trapz(contact.path(d), d)
+    du = np.linspace(peak, 0.0, 8001)
+    return float(np.sqrt(-np.trapz(contact.path(du), du) / w_load))
+
+
+def restitution_table(study, case, forms):
+    """The FEM's e at each maximum of the case and the e of each form's rule at that maximum (the same maximum, so
+    the figures differ slightly from an impact's, which reaches the law's own maximum for the FEM's energy)."""
+    print("%s: quasi-static restitution at the FEM maxima, FEM e and per rule e (error)" % case.name)
+    for xm, e_fem, dm in fem_restitution(case):
+        cells = []
+        for label, p in forms:
+            p = dict(DEFAULTS, **p)
+            lam, k_iota, recovery, mu = rule_terms(case, p)
+            law = SeriesLaw(study.plain[case.name], lam, k_iota, p["n"], recovery, mu, p["j"], p["rw"],
+                            1.0 - p["res"] * max(lam, mu))
+            e = law_restitution(law, case, dm)
+            cells.append("%s %.4f (%+.2f %%)" % (label, e, 100.0 * (e / e_fem - 1.0)))
+        print("  %6.1f delta_y: FEM %.4f | %s" % (xm, e_fem, " | ".join(cells)))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
@@ -333,6 +383,9 @@ def main():
               % (label, text, ", ".join("%s %.4g" % kv for kv in sorted(p.items())), worst, mean), rows)
         if label == CHOSEN:
             chosen = p
+    todays = FORMS[1][3]
+    for c in fit_cases:
+        restitution_table(study, c, (("plain", {}), ("today", todays), (CHOSEN, chosen)))
     same = [c for c in pairs if pair_terms(c)[0] == 0.0]
     for c in same:   # h = 0: lambda = 0 and iota = 0, so the rule must be the plain mapping itself
         plain = study.score({}, [c])[1][0][1] if c in fit_cases else Study(library, law_id, [c]).score({})[1][0][1]
