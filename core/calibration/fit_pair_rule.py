@@ -17,6 +17,7 @@ read. A case whose pair has indentation share 0 (identical materials) does not d
 """
 import argparse
 import os
+import re
 import sys
 
 import numpy as np
@@ -97,6 +98,24 @@ def score(library, law_id, cases, k, n):
     return worst, rows
 
 
+def fit_cases(cases, names=None):
+    """The fit-role pairs with a non-zero indentation share, or those of them named (a name that is not one of them
+    is an error: a fit must not silently lose a case)."""
+    usable = {c.name: c for c in cases if c.kind == "pair" and c.role == "fit" and indentation_share(c) > 0.0}
+    if names is None:
+        return list(usable.values())
+    missing = [n for n in names if n not in usable]
+    if missing:
+        sys.exit("not fit-role pairs with a non-zero indentation share: " + ", ".join(missing))
+    return [usable[n] for n in names]
+
+
+def header_cases(text):
+    """The fit pairs a generated header lists (its second line)."""
+    m = re.search(r"^// \(([^)]*)\)\. Do not edit", text, re.M)
+    return [n.strip() for n in m.group(1).split(",")] if m else []
+
+
 def golden(f, lo, hi, tol=0.01):
     g = (np.sqrt(5.0) - 1.0) / 2.0
     a, b = lo, hi
@@ -138,11 +157,14 @@ def main():
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--fem-dir", default=os.path.join(HERE, "fem_pairs"))
     ap.add_argument("--dry-run", action="store_true", help="print the fit, do not write the header")
+    ap.add_argument("--cases", nargs="*", default=None,
+                    help="the fit-role pairs to fit on (default: every one with a non-zero indentation share); the "
+                         "header lists them")
     a = ap.parse_args()
     library = epc_ctypes.Library(epc_ctypes.find_library(a.build))
     law_id = {name: law for law, name, _ in library.catalogue()}["rathbone"]
     cases, _ = fem_cases.load_cases(a.fem_dir)
-    fit = [c for c in cases if c.kind == "pair" and c.role == "fit" and indentation_share(c) > 0.0]
+    fit = fit_cases(cases, a.cases)
     if not fit:
         sys.exit("no fit-role pair case with a non-zero indentation share in " + a.fem_dir)
     print("fit cases:", ", ".join("%s (iota %.3f)" % (c.name, indentation_share(c)) for c in fit))

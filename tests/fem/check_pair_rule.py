@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """rathbone's pair rule: the compiled law (pair_rule = 0) against the rule as core/calibration/fit_pair_rule.py
 states and emulates it on top of the plain mapping (pair_rule = 1), along every pair FEM history; and the constants
-in rathbone_pair_rule.hpp are those the fit script finds on the fit-role pairs.
+in rathbone_pair_rule.hpp are those the fit script finds on the fit-role pairs the header lists.
 
     /usr/bin/python3 tests/fem/check_pair_rule.py --build BUILD_DIR
 """
@@ -44,7 +44,12 @@ for case in cases:
           % (case.name, fit_pair_rule.indentation_share(case), worst))
     if worst > 1e-9:
         failures.append("%s: the compiled pair rule differs from its statement by %.2e of F_max" % (case.name, worst))
-fit = [c for c in cases if c.role == "fit" and fit_pair_rule.indentation_share(c) > 0.0]
+# The constants are the fit of the pairs the header lists (a pair FEM that lands later changes nothing until the
+# fit is re-run with it).
+listed = fit_pair_rule.header_cases(text)
+if not listed:
+    failures.append("rathbone_pair_rule.hpp lists no fit pairs")
+fit = fit_pair_rule.fit_cases(cases, listed)
 best = None
 for exponent in (1.0, 1.5, 2.0, 2.5, 3.0):
     load = fit_pair_rule.golden(lambda v: fit_pair_rule.score(library, law_id, fit, v, exponent)[0], 0.0, 8.0)
