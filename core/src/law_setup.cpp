@@ -103,11 +103,7 @@ PairProperties pair_properties(const LawSetup& setup, bool yields) {
     PairProperties pair;
     pair.effective_modulus = effective_modulus(setup.material1, setup.second_body, setup.material2);
     if (!yields) return pair;
-    auto contact_yield_pressure = [&](const Material& m) {
-        const double factor =
-            setup.yield_pressure_factor > 0.0 ? setup.yield_pressure_factor : default_yield_pressure_factor(m.poisson_ratio);
-        return factor * m.yield_stress;
-    };
+    auto contact_yield_pressure = [&](const Material& m) { return yield_pressure_factor_of(setup, m) * m.yield_stress; };
     pair.yield_pressure = contact_yield_pressure(setup.material1);
     if (setup.second_body == SecondBody::sphere)
         pair.yield_pressure = std::min(pair.yield_pressure, contact_yield_pressure(setup.material2));

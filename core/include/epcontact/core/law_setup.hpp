@@ -38,6 +38,11 @@ void validate_setup(const LawSetup& setup, bool yields);
 // G*: 1/G* = (2−ν1)/G1 + (2−ν2)/G2 with G = E/(2(1+ν)); a rigid flat contributes nothing.
 double effective_shear_modulus(const LawSetup& setup);
 
+// A_y of one body of the pair: the setup's override where it gives one, else the default of the body's own ν.
+inline double yield_pressure_factor_of(const LawSetup& setup, const Material& m) {
+    return setup.yield_pressure_factor > 0.0 ? setup.yield_pressure_factor : default_yield_pressure_factor(m.poisson_ratio);
+}
+
 // E* from both bodies; p_y = A_y σ_y of the body that yields first (the smaller A_y σ_y of the deformable ones).
 PairProperties pair_properties(const LawSetup& setup, bool yields);
 

@@ -22,9 +22,8 @@ struct YieldingBody {
 // Call after pair_properties(setup, true) has validated the setup.
 inline YieldingBody yielding_body(const LawSetup& setup) {
     auto of = [&](const Material& m, bool is_body1) {
-        const double factor =
-            setup.yield_pressure_factor > 0.0 ? setup.yield_pressure_factor : default_yield_pressure_factor(m.poisson_ratio);
-        return YieldingBody{is_body1, m.yield_stress, m.poisson_ratio, 1.0 / plane_strain_compliance(m), factor};
+        return YieldingBody{is_body1, m.yield_stress, m.poisson_ratio, 1.0 / plane_strain_compliance(m),
+                            yield_pressure_factor_of(setup, m)};
     };
     const YieldingBody first = of(setup.material1, true);
     if (setup.second_body != SecondBody::sphere) return first;
@@ -45,9 +44,8 @@ inline double indentation_share(const LawSetup& setup, double radius_ratio) {
     if (setup.second_body != SecondBody::sphere) return 0.0;
     const YieldingBody s = yielding_body(setup);
     const Material& other = s.is_body1 ? setup.material2 : setup.material1;
-    const double other_factor = setup.yield_pressure_factor > 0.0 ? setup.yield_pressure_factor
-                                                                  : default_yield_pressure_factor(other.poisson_ratio);
-    const double contrast = 1.0 - (s.yield_pressure_factor * s.yield_stress) / (other_factor * other.yield_stress);
+    const double contrast =
+        1.0 - (s.yield_pressure_factor * s.yield_stress) / (yield_pressure_factor_of(setup, other) * other.yield_stress);
     // R_s/(R_s + R_o) from R1/R2 = radius_ratio
     const double share = s.is_body1 ? radius_ratio / (1.0 + radius_ratio) : 1.0 / (1.0 + radius_ratio);
     return std::max(contrast, 0.0) * share;
