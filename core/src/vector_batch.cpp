@@ -42,6 +42,16 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+// Highway also compiles the baseline it must have (HWY_STATIC_TARGET: without -msse4 in the flags, its emulated
+// 128-bit target), which the dispatch below never calls: a CPU without SSE4 takes the scalar batch path. Its copy
+// of the kernels would be a quarter of this file's compile time in every build (release, sanitizers, fuzzing).
+#if HWY_TARGET == HWY_SSE4 || HWY_TARGET == HWY_AVX2 || HWY_TARGET == HWY_AVX3
+#define EPC_VECTOR_TARGET 1
+#else
+#define EPC_VECTOR_TARGET 0
+#endif
+
+#if EPC_VECTOR_TARGET
 HWY_BEFORE_NAMESPACE();
 namespace epcontact {
 namespace HWY_NAMESPACE {
@@ -349,6 +359,8 @@ VectorResult jackson_green_batch(const JacksonGreen::Parameters& p, std::int32_t
 }  // namespace HWY_NAMESPACE
 }  // namespace epcontact
 HWY_AFTER_NAMESPACE();
+#endif  // EPC_VECTOR_TARGET
+#undef EPC_VECTOR_TARGET
 #endif  // x86-64
 
 #if !defined(EPC_HAVE_VECTOR) || HWY_ONCE
