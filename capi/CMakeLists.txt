@@ -1,21 +1,29 @@
 # The stable C ABI: libepcontact.so.<ABI> (only epc_* exported) and libepcontact.a.
 set(EPC_CAPI_SOURCES src/constants.cpp src/status.cpp src/law.cpp src/contact.cpp src/batch.cpp src/scene.cpp src/parameters.cpp src/api_table.cpp)
 
-add_library(epcontact SHARED ${EPC_CAPI_SOURCES} $<TARGET_OBJECTS:epcontact_core>)
-add_library(epcontact_static STATIC ${EPC_CAPI_SOURCES} $<TARGET_OBJECTS:epcontact_core>)
+# Compiled once, position-independent, into both libraries, as the core is (epcontact_core): the handle path
+# (src/contact.cpp instantiates every law with every effect) is the costliest file of the ABI layer. EPC_API is the
+# same visibility attribute for both on ELF; on Windows the static archive then carries dllexport markers, which a
+# linker accepts (epcontact_export.h).
+add_library(epcontact_capi OBJECT ${EPC_CAPI_SOURCES})
+set_target_properties(epcontact_capi PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(epcontact_capi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/core/include)
+target_link_libraries(epcontact_capi PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_options(epcontact_capi PRIVATE -Wall -Wextra -Wpedantic ${EPC_KERNEL_OPTIONS})
+target_compile_definitions(epcontact_capi PRIVATE EPC_BUILDING_SHARED)
+
+add_library(epcontact SHARED $<TARGET_OBJECTS:epcontact_capi> $<TARGET_OBJECTS:epcontact_core>)
+add_library(epcontact_static STATIC $<TARGET_OBJECTS:epcontact_capi> $<TARGET_OBJECTS:epcontact_core>)
 foreach(target epcontact epcontact_static)
+  set_target_properties(${target} PROPERTIES LINKER_LANGUAGE CXX)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
-  target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic ${EPC_KERNEL_OPTIONS})
 endforeach()
 set_target_properties(epcontact PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${EPC_ABI_VERSION}
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/epcontact.map)
-target_compile_definitions(epcontact PRIVATE EPC_BUILDING_SHARED)
 # Belt and braces with -fvisibility=hidden: the version script exports epc_* and nothing else.
 target_link_options(epcontact PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/epcontact.map"
                     "LINKER:--no-undefined")
