@@ -69,7 +69,11 @@ ImpactResult normal_impact(const AnyLaw& law, double effective_radius, double ef
         bounds::fail_range("impact_velocity", impact_velocity, 0.0, bounds::max_speed, "m/s");
     if (time_step != 0.0) require_positive("time_step", time_step);
 
-    return visit_composite(law, [&](auto composite, const auto& p) {
+    // A head-on impact has no tangential or rolling motion. Those effects act after the normal force and never on
+    // it (Composite::update, kernels/composite.hpp), so the impact runs each law with its normal effects alone
+    // (damping, adhesion): the same normal force bit for bit, from 4 specialisations per law instead of 24.
+    return visit_law(law, [&](auto tag, const auto& p) {
+      return with_composite<decltype(tag)>(law.effects & (damping | adhesion), rolling_none, [&](auto composite) {
         using C = decltype(composite);
         ImpactResult result;
         const TimeScales scales = time_scales<C>(law, p, effective_radius, effective_mass, impact_velocity);
@@ -140,6 +144,7 @@ ImpactResult normal_impact(const AnyLaw& law, double effective_radius, double ef
                                          std::to_string(step_cap) + " steps of " + format_value(dt) + " s (" +
                                          format_value(step_cap * dt / scales.longer) + " contact times of " +
                                          format_value(scales.longer) + " s)");
+      });
     });
 }
 

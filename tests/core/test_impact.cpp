@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
@@ -151,4 +152,36 @@ TEST_F(Impact, ImpactsThatCannotEndStopAfterBoundedWork) {
     // The contact lasts the same time at both steps: 50 times the steps, within a step or two.
     EXPECT_NEAR(static_cast<double>(fine.steps), 50.0 * static_cast<double>(automatic.steps), 100.0);
     EXPECT_NEAR(fine.contact_time, fine.steps * fine.time_step, 1e-9 * fine.contact_time);
+}
+
+// A head-on impact has no tangential or rolling motion: friction and rolling resistance act on forces and torques
+// that stay zero, never on the normal force, so a law created with them (and damping) gives the impact of the law
+// with damping alone, to the bit.
+TEST_F(Impact, TangentialAndRollingEffectsLeaveAHeadOnImpactUnchanged) {
+    auto run = [&](std::int32_t effects, std::int32_t rolling_model) {
+        epc_law_config c = ref::config(EPC_LAW_THORNTON, pair);
+        c.effects = effects;
+        c.restitution = 0.7;
+        c.friction_coefficient = 0.4;
+        c.rolling_model = rolling_model;
+        c.rolling_friction = 0.05;
+        epc_law* raw = nullptr;
+        EXPECT_EQ(epc_law_create(&c, &raw), EPC_OK) << epc_last_error();
+        ref::LawPtr made(raw);
+        epc_impact_result r{};
+        r.struct_size = sizeof r;
+        EXPECT_EQ(epc_normal_impact(made.get(), R, mass, 5 * vy, 0.0, &r), EPC_OK) << epc_last_error();
+        return r;
+    };
+    const epc_impact_result damped = run(EPC_EFFECT_DAMPING, 0);  // rolling_model is read only with EPC_EFFECT_ROLLING
+    EXPECT_GT(damped.steps, 100);
+    EXPECT_LT(damped.restitution, thornton_restitution(5.0));  // damping on top of Thornton's plastic loss
+    for (const std::int32_t model : {EPC_ROLLING_CONSTANT_TORQUE, EPC_ROLLING_EPSD}) {
+        const epc_impact_result all =
+            run(EPC_EFFECT_DAMPING | EPC_EFFECT_TANGENTIAL | EPC_EFFECT_ROLLING, model);
+        EXPECT_EQ(all.restitution, damped.restitution);
+        EXPECT_EQ(all.max_overlap, damped.max_overlap);
+        EXPECT_EQ(all.max_force, damped.max_force);
+        EXPECT_EQ(all.steps, damped.steps);
+    }
 }
