@@ -20,6 +20,21 @@ target_link_libraries(epcontact_core PUBLIC Eigen3::Eigen nlohmann_json::nlohman
 find_package(hwy 1.0 REQUIRED CONFIG)
 target_include_directories(epcontact_core SYSTEM PRIVATE $<TARGET_PROPERTY:hwy::hwy,INTERFACE_INCLUDE_DIRECTORIES>)
 target_include_directories(epcontact_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# The instruction sets the vector kernel is compiled for; a level left out runs the best compiled one below it.
+set(EPC_VECTOR_TARGETS "sse4;avx2;avx512" CACHE STRING "instruction sets of the vector batch kernel (sse4, avx2, avx512)")
+foreach(_level sse4 avx2 avx512)
+  string(TOUPPER ${_level} _name)
+  if(_level IN_LIST EPC_VECTOR_TARGETS)
+    set_property(SOURCE src/vector_batch.cpp APPEND PROPERTY COMPILE_DEFINITIONS EPC_VECTOR_${_name}=1)
+  else()
+    set_property(SOURCE src/vector_batch.cpp APPEND PROPERTY COMPILE_DEFINITIONS EPC_VECTOR_${_name}=0)
+  endif()
+endforeach()
+foreach(_level IN LISTS EPC_VECTOR_TARGETS)
+  if(NOT _level MATCHES "^(sse4|avx2|avx512)$")
+    message(FATAL_ERROR "EPC_VECTOR_TARGETS: ${_level} is not one of sse4, avx2, avx512")
+  endif()
+endforeach()
 # -fno-math-errno: the laws never read errno, and without it every std::sqrt carries a compare-and-call fallback
 # into libm that blocks if-conversion of the branch-light kernels (results are unchanged: it only drops errno).
 # -ffp-contract=off: no a·b + c fused into one FMA. The lane-generic laws (kernels/lanes.hpp) run as scalar code

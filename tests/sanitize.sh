@@ -149,12 +149,14 @@ run_tsan() {
   # GCC's TSan: its runtime is a shared library (libtsan.so.2), which libepcontact.so (linked with --no-undefined)
   # needs, and which Debian's uninstrumented python3 accepts preloaded; clang 14's shared TSan runtime crashes at
   # start-up on this system (glibc 2.36).
+  # The vector kernel for AVX2 alone (EPC_VECTOR_TARGETS): a race does not depend on the lane count, and the kernel
+  # compiled for three instruction sets was the costliest part of this step's build.
   local flags="-fsanitize=thread -fno-omit-frame-pointer -g -O1 -DNDEBUG -DEPC_NO_FLATTEN"
   CC=gcc CXX=g++ cmake -S . -B "$tsan_build" -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_C_FLAGS_RELEASE="$flags" -DCMAKE_CXX_FLAGS_RELEASE="$flags" \
     -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread \
     -DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=thread \
-    -DEPC_BUILD_FORTRAN=OFF -DEPC_BUILD_EXAMPLES=OFF -DEPC_BUILD_CLI=OFF -DEPC_BUILD_BENCH=OFF \
+    -DEPC_BUILD_FORTRAN=OFF -DEPC_BUILD_EXAMPLES=OFF -DEPC_BUILD_CLI=OFF -DEPC_BUILD_BENCH=OFF -DEPC_VECTOR_TARGETS=avx2 \
     -DEPC_SKIP_TEST_DIRS="$(IFS=';'; echo "${skip[*]}")" -DEPC_TSAN_PYTHON=ON -DPython3_EXECUTABLE="$python" >/dev/null
   cmake --build "$tsan_build" --target epc_thread_tests epc_tsan_python_core -j"$jobs"
   # halt_on_error: the first report fails its test (exit code 66), so "0 reports" is what a green step means.

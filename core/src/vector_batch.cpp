@@ -35,7 +35,20 @@
 #define EPC_HAVE_VECTOR 1
 // Highway's debug assertions would call into libhwy; the kernel's indices are checked here.
 #define HWY_IS_DEBUG_BUILD 0
-#define HWY_TARGETS (HWY_AVX3 | HWY_AVX2 | HWY_SSE4 | HWY_STATIC_TARGET)
+// The instruction sets that get the kernels: all three unless the build leaves some out (CMake EPC_VECTOR_TARGETS;
+// the ThreadSanitizer and fuzzing steps compile AVX2 alone, tests/sanitize.sh). A level not compiled runs the best
+// compiled one below it (run_at), as a level the CPU lacks does.
+#ifndef EPC_VECTOR_SSE4
+#define EPC_VECTOR_SSE4 1
+#endif
+#ifndef EPC_VECTOR_AVX2
+#define EPC_VECTOR_AVX2 1
+#endif
+#ifndef EPC_VECTOR_AVX512
+#define EPC_VECTOR_AVX512 1
+#endif
+#define HWY_TARGETS \
+    ((EPC_VECTOR_AVX512 ? HWY_AVX3 : 0) | (EPC_VECTOR_AVX2 ? HWY_AVX2 : 0) | (EPC_VECTOR_SSE4 ? HWY_SSE4 : 0) | HWY_STATIC_TARGET)
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "vector_batch.cpp"
 #include <cpuid.h>
@@ -45,7 +58,8 @@
 // Highway also compiles the baseline it must have (HWY_STATIC_TARGET: without -msse4 in the flags, its emulated
 // 128-bit target), which the dispatch below never calls: a CPU without SSE4 takes the scalar batch path. Its copy
 // of the kernels would be a quarter of this file's compile time in every build (release, sanitizers, fuzzing).
-#if HWY_TARGET == HWY_SSE4 || HWY_TARGET == HWY_AVX2 || HWY_TARGET == HWY_AVX3
+#if (HWY_TARGET == HWY_SSE4 && EPC_VECTOR_SSE4) || (HWY_TARGET == HWY_AVX2 && EPC_VECTOR_AVX2) || \
+    (HWY_TARGET == HWY_AVX3 && EPC_VECTOR_AVX512)
 #define EPC_VECTOR_TARGET 1
 #else
 #define EPC_VECTOR_TARGET 0
@@ -404,10 +418,11 @@ template <class Parameters>
 VectorResult run_at(VectorLevel level, BatchFunction<Parameters> sse4, BatchFunction<Parameters> avx2,
                     BatchFunction<Parameters> avx512, const Parameters& p, std::int32_t effects,
                     const EffectParameters& e, double ratio, const BatchView& b) {
-    BatchFunction<Parameters> f = level == VectorLevel::avx512 ? avx512
-                                  : level == VectorLevel::avx2 ? avx2
-                                  : level == VectorLevel::sse4 ? sse4
-                                                               : nullptr;
+    // The requested level, or the best compiled one below it (a null function: not compiled).
+    BatchFunction<Parameters> f = nullptr;
+    if (level >= VectorLevel::avx512) f = avx512;
+    if (!f && level >= VectorLevel::avx2) f = avx2;
+    if (!f && level >= VectorLevel::sse4) f = sse4;
     return f ? f(p, effects, e, ratio, b) : VectorResult::declined;
 }
 
@@ -439,11 +454,26 @@ const char* vector_level_name(VectorLevel level) {
 }
 
 #if defined(EPC_HAVE_VECTOR)
+#if EPC_VECTOR_SSE4
+#define EPC_SSE4_BATCH(law) N_SSE4::law##_batch
+#else
+#define EPC_SSE4_BATCH(law) nullptr
+#endif
+#if EPC_VECTOR_AVX2
+#define EPC_AVX2_BATCH(law) N_AVX2::law##_batch
+#else
+#define EPC_AVX2_BATCH(law) nullptr
+#endif
+#if EPC_VECTOR_AVX512
+#define EPC_AVX512_BATCH(law) N_AVX3::law##_batch
+#else
+#define EPC_AVX512_BATCH(law) nullptr
+#endif
 #define EPC_VECTOR_BATCH(law, Law)                                                                                  \
     VectorResult vector_batch(const Law::Parameters& p, std::int32_t effects, const EffectParameters& e,           \
                               double max_overlap_ratio, const BatchView& b) {                                      \
-        return run_at<Law::Parameters>(requested_vector_level(), N_SSE4::law##_batch, N_AVX2::law##_batch,           \
-                                       N_AVX3::law##_batch, p, effects, e, max_overlap_ratio, b);                    \
+        return run_at<Law::Parameters>(requested_vector_level(), EPC_SSE4_BATCH(law), EPC_AVX2_BATCH(law),         \
+                                       EPC_AVX512_BATCH(law), p, effects, e, max_overlap_ratio, b);                 \
     }
 #else
 #define EPC_VECTOR_BATCH(law, Law)                                                                                 \
@@ -460,6 +490,9 @@ EPC_VECTOR_BATCH(brake, Brake)
 EPC_VECTOR_BATCH(kogut_etsion, KogutEtsion)
 EPC_VECTOR_BATCH(jackson_green, JacksonGreen)
 #undef EPC_VECTOR_BATCH
+#undef EPC_SSE4_BATCH
+#undef EPC_AVX2_BATCH
+#undef EPC_AVX512_BATCH
 
 }  // namespace epcontact
 #endif  // HWY_ONCE

@@ -32,9 +32,12 @@ for d in "$root"/tests/*/; do
 done
 skip_list=$(IFS=';'; echo "${skip[*]}")
 # EPC_NO_FLATTEN: inlining left to the compiler under instrumentation, as in the sanitizer builds (batch.hpp says why).
+# The vector kernel for AVX2 alone (EPC_VECTOR_TARGETS): the harnesses reach the vector path through the C ABI, and
+# its other instruction sets differ only in lane count, which the sanitizer step (all three) covers; the kernel is
+# the costliest file of this build.
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -DEPC_NO_FLATTEN"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DEPC_FUZZ_ENGINE=ON \
+  -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DEPC_FUZZ_ENGINE=ON -DEPC_VECTOR_TARGETS=avx2 \
   -DEPC_BUILD_FORTRAN=OFF -DEPC_BUILD_EXAMPLES=OFF -DEPC_BUILD_CLI=OFF -DEPC_SKIP_TEST_DIRS="$skip_list" >/dev/null
 targets=()
 for h in "${harnesses[@]}"; do targets+=("epc_fuzz_$h"); done
