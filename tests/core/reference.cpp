@@ -14,8 +14,9 @@ epc_law_config config(int32_t law, const Pair& pair) {
     return c;
 }
 
-LawPtr make_law(int32_t law, const Pair& pair) {
-    const epc_law_config c = config(law, pair);
+LawPtr make_law(int32_t law, const Pair& pair) { return make_law(config(law, pair)); }
+
+LawPtr make_law(const epc_law_config& c) {
     epc_law* handle = nullptr;
     EXPECT_EQ(epc_law_create(&c, &handle), EPC_OK) << epc_last_error();
     return LawPtr(handle);

@@ -57,6 +57,7 @@ using LawPtr = std::unique_ptr<epc_law, LawDeleter>;
 using ContactPtr = std::unique_ptr<epc_contact, ContactDeleter>;
 
 LawPtr make_law(int32_t law, const Pair& pair);
+LawPtr make_law(const epc_law_config& c);  // null (and a failed expectation) if the config is refused
 ContactPtr make_contact(const epc_law* law, double effective_radius, double effective_mass = 0.0);
 // Updates and returns the force; fails the test on an error status.
 double force_at(epc_contact* contact, double overlap);

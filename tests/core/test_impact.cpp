@@ -165,9 +165,7 @@ TEST_F(Impact, TangentialAndRollingEffectsLeaveAHeadOnImpactUnchanged) {
         c.friction_coefficient = 0.4;
         c.rolling_model = rolling_model;
         c.rolling_friction = 0.05;
-        epc_law* raw = nullptr;
-        EXPECT_EQ(epc_law_create(&c, &raw), EPC_OK) << epc_last_error();
-        ref::LawPtr made(raw);
+        const ref::LawPtr made = ref::make_law(c);
         epc_impact_result r{};
         r.struct_size = sizeof r;
         EXPECT_EQ(epc_normal_impact(made.get(), R, mass, 5 * vy, 0.0, &r), EPC_OK) << epc_last_error();
