@@ -34,10 +34,15 @@ TARGETS = {"loading": 0.03, "unloading": 0.03, "reloading": 0.03, "residual": 0.
 HEADER = os.path.join(ROOT, "core", "include", "epcontact", "core", "calibration", "rathbone_pair_rule.hpp")
 
 
+def yield_pressure(nu, sigma_y):
+    """p_y = A_y sigma_y with the law's default A_y = 1.295 exp(0.736 nu) (material.hpp)."""
+    return 1.295 * np.exp(0.736 * nu) * sigma_y
+
+
 def indentation_share(case):
-    """iota = h R_s/(R_s + R_o), h = 1 - p_s/p_o (yielding_body.hpp), A_y = 1.295 exp(0.736 nu) for both bodies."""
+    """iota = h R_s/(R_s + R_o), h = 1 - p_s/p_o (yielding_body.hpp), the default A_y for both bodies."""
     (E1, nu1, s1), (E2, nu2, s2) = case.materials
-    p1, p2 = 1.295 * np.exp(0.736 * nu1) * s1, 1.295 * np.exp(0.736 * nu2) * s2
+    p1, p2 = yield_pressure(nu1, s1), yield_pressure(nu2, s2)
     q = case.radius_ratio
     if p2 < p1:
         return max(1.0 - p2 / p1, 0.0) / (1.0 + q)
@@ -111,9 +116,16 @@ def fit_cases(cases, names=None):
 
 
 def header_cases(text):
-    """The fit pairs a generated header lists (its second line)."""
+    """The fit pairs a generated header lists (its second line, as write_header writes it)."""
     m = re.search(r"^// \(([^)]*)\)\. Do not edit", text, re.M)
     return [n.strip() for n in m.group(1).split(",")] if m else []
+
+
+def header_constants(text):
+    """(k, n) of a generated header, as write_header writes them."""
+    k = float(re.search(r"RATHBONE2_PAIR_LOAD = ([0-9.eE+-]+);", text).group(1))
+    n = float(re.search(r"RATHBONE2_PAIR_RECOVERY_EXPONENT = ([0-9.eE+-]+);", text).group(1))
+    return k, n
 
 
 def golden(f, lo, hi, tol=0.01):

@@ -74,10 +74,10 @@ TINY = 1e-12
 
 
 def pair_terms(case):
-    """(h, compliance share of the other body c_o/(c_s + c_o), iota) of a pair case (A_y = 1.295 exp(0.736 nu))."""
+    """(h, compliance share of the other body c_o/(c_s + c_o), iota) of a pair case (the default A_y)."""
     bodies = []
     for E, nu, sy in case.materials:
-        bodies.append((1.295 * np.exp(0.736 * nu) * sy, (1.0 - nu * nu) / E))
+        bodies.append((fit_pair_rule.yield_pressure(nu, sy), (1.0 - nu * nu) / E))
     (p1, c1), (p2, c2) = bodies
     s, o = (1, 0) if p2 < p1 else (0, 1)
     h = max(1.0 - bodies[s][0] / bodies[o][0], 0.0)
@@ -265,10 +265,11 @@ def fit(study, free, fixed, start, maxfev=300):
 # "-" as free: not fitted (the values given). The table main() prints is computed from these parameters; --refit
 # re-runs each fit from them (Nelder-Mead, 120-300 evaluations of the three fit pairs each: 2-5 minutes a form on a
 # loaded machine).
+TODAY_K, TODAY_N = fit_pair_rule.header_constants(open(fit_pair_rule.HEADER).read())
 FORMS = [
     ("plain", "the plain mapping (pair_rule = 1)", "-", {}),
     ("today", "today's rule, k and n of rathbone_pair_rule.hpp (fitted on the two E-ratio-20 pairs)", "-",
-     dict(k=2.163, n=2.0)),
+     dict(k=TODAY_K, n=TODAY_N)),
     ("today-refit", "today's rule, k and n refitted on the three fit pairs", "k,n", dict(k=2.5487, n=3.2459)),
     ("series", "the series model as derived: lambda = h c_o/(c_s+c_o) (m = 1), no load factor", "-", dict(m=1.0)),
     ("series+today", "the series model with today's load factor and recovery", "-", dict(m=1.0, k=2.163, n=2.0)),
@@ -395,16 +396,6 @@ def main():
         held = [c for c in pairs if c.role == "holdout"]
         for label, p in (("plain", {}), ("today", FORMS[1][3]), (CHOSEN, chosen)):
             table("held out, %s:" % label, Study(library, law_id, held).score(p)[1])
-
-
-def fit_pair_rule_constants():
-    text = open(fit_pair_rule.HEADER).read()
-    values = {}
-    for line in text.splitlines():
-        if "constexpr double" in line:
-            name, value = line.split("double")[1].split("=")
-            values[name.strip()] = float(value.strip().rstrip(";"))
-    return values["RATHBONE2_PAIR_LOAD"], values["RATHBONE2_PAIR_RECOVERY_EXPONENT"]
 
 
 if __name__ == "__main__":

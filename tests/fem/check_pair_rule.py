@@ -7,7 +7,6 @@ in rathbone_pair_rule.hpp are those the fit script finds on the fit-role pairs t
 """
 import argparse
 import os
-import re
 import sys
 
 import numpy as np
@@ -26,8 +25,7 @@ a = ap.parse_args()
 library = epc_ctypes.Library(epc_ctypes.find_library(a.build))
 law_id = {name: law for law, name, _ in library.catalogue()}["rathbone"]
 text = open(fit_pair_rule.HEADER).read()
-k = float(re.search(r"RATHBONE2_PAIR_LOAD = ([0-9.eE+-]+);", text).group(1))
-n = float(re.search(r"RATHBONE2_PAIR_RECOVERY_EXPONENT = ([0-9.eE+-]+);", text).group(1))
+k, n = fit_pair_rule.header_constants(text)
 cases = [c for c in fem_cases.load_cases(os.path.join(ROOT, "core", "calibration", "fem_pairs"))[0]
          if c.kind == "pair"]
 failures = []
