@@ -39,8 +39,14 @@ struct TimeScales {
 template <class C, class Parameters>
 TimeScales time_scales(const AnyLaw& law, const Parameters& p, double radius, double mass, double velocity) {
     const double hertz_time = hertz_contact_time(p.pair.effective_modulus, radius, mass, velocity);
-    const double probe =
-        std::min(hertz_max_overlap(p.pair.effective_modulus, radius, mass, velocity), law.max_overlap_ratio * radius);
+    double probe = hertz_max_overlap(p.pair.effective_modulus, radius, mass, velocity);
+    // Adhesion pulls the bodies in to about its own overlap scale δ_s whatever the speed (a slow impact falls into
+    // the adhesive well, up to y = δ/δ_s ≈ 1.3 from rest, derived from the JKR energy in effects/adhesion.hpp), and
+    // the well is stiffer there than Hertz at a slow impact's overlap: the step is set at 2 δ_s at least.
+    if constexpr (C::has_adhesion)
+        probe = std::max(probe, 2.0 * jkr_overlap_scale(p.pair.effective_modulus,
+                                                        law.effect_parameters.work_of_adhesion, radius));
+    probe = std::min(probe, law.max_overlap_ratio * radius);
     typename C::State fresh{};
     ContactInput in;
     in.overlap = probe;
@@ -95,32 +101,85 @@ ImpactResult normal_impact(const AnyLaw& law, double effective_radius, double ef
         const std::int64_t step_cap =
             relative_cap < static_cast<double>(max_steps) ? std::max<std::int64_t>(static_cast<std::int64_t>(relative_cap), 1000)
                                                           : max_steps;
-        typename C::State state{};
         ContactInput in;
         in.effective_radius = effective_radius;
         in.effective_mass = effective_mass;
         in.normal = Vec3(0.0, 0.0, 1.0);
         // δ is the overlap, u = dδ/dt the approach velocity; m* d²δ/dt² = −F(δ).
-        double overlap = 0.0, velocity = impact_velocity, force = 0.0;
+        struct Motion {
+            double overlap = 0.0, velocity = 0.0, force = 0.0;
+            bool separated = true;
+            typename C::State state{};
+        };
+        Motion now;
+        now.velocity = impact_velocity;
+        // One velocity-Verlet step of length h.
+        auto advance = [&](double h) {
+            const double half = now.velocity - 0.5 * h * now.force / effective_mass;
+            now.overlap += h * half;
+            check_contact_inputs(law, now.overlap, effective_radius, 0);
+            // Damping sees the half-step velocity: the rate at which the overlap changed over this step.
+            in.overlap = now.overlap;
+            in.overlap_rate = half;
+            const ContactOutput out = C::update(p, law.effect_parameters, in, now.state);
+            now.force = out.normal.force;
+            now.velocity = half - 0.5 * h * now.force / effective_mass;
+            now.separated = out.normal.branch == Branch::separated;
+        };
+        // Adhesion makes the force change faster than any fixed step resolves: it jumps where the contact forms and
+        // where it ends (JKR's jump into contact, −(4/3) π w R* at δ = 0; DMT's −2π w R* at δ = 0; the neck's end,
+        // −(5/6) π w R* at δ_f: effects/adhesion.hpp), a linear law's adhesive pull is steep just after first touch
+        // (its R_p grows from 0), and a slow impact falls into the adhesive well at many times its own speed. Verlet
+        // applies a jump up to a step early or late, an impulse error up to |ΔF| h: more than the whole momentum
+        // m* v of a slow impact that adhesion dominates (such impacts rebounded with e > 1). So with adhesion a
+        // step is taken again in halves while the force changes over it by more than 1e-5 m* v / h (the impulse of
+        // the change below 1e-5 of the impact's momentum), and grows back by doubling, up to dt, once that change
+        // is below a quarter of the bound (it scales as h² on a smooth force). Without adhesion every step is dt.
+        const double impulse_tolerance = 1e-5 * effective_mass * impact_velocity;
+        std::int64_t updates = 0;
+        // Advances by up to `span` (less if the contact forms or ends within it: the caller's checks run there) and
+        // returns the time advanced.
+        double next_h = dt; // the refined step carries over from one span to the next
+        auto step_over = [&](double span) {
+            double h = std::min(next_h, span), done = 0.0;
+            for (;;) {
+                const Motion before = now;
+                advance(h);
+                if (++updates > max_steps)
+                    fail(Status::no_convergence, "the impact at " + format_value(impact_velocity) +
+                                                     " m/s needed more than " + std::to_string(max_steps) +
+                                                     " updates (steps refined where the adhesive force changes fast)");
+                if constexpr (C::has_adhesion) {
+                    const double change = std::fabs(now.force - before.force) * h;
+                    if (change > impulse_tolerance && h > 1e-15 * span) {
+                        now = before;
+                        h *= 0.5;
+                        continue;
+                    }
+                    done += h;
+                    if (change < 0.25 * impulse_tolerance) h *= 2.0;
+                    next_h = std::min(h, span);
+                    if (now.separated != before.separated || done >= span * (1.0 - 1e-12)) return done;
+                    h = std::min(h, span - done);
+                } else {
+                    return span;
+                }
+            }
+        };
+        // The time is step·dt plus what the steps cut short at an event took less (none without adhesion).
+        double shortfall = 0.0;
         bool touched = false, receding = false;
         for (std::int64_t step = 1; step <= step_cap; ++step) {
-            const double half = velocity - 0.5 * dt * force / effective_mass;
-            overlap += dt * half;
-            check_contact_inputs(law, overlap, effective_radius, 0);
-            // Damping sees the half-step velocity: the rate at which the overlap changed over this step.
-            in.overlap = overlap;
-            in.overlap_rate = half;
-            const ContactOutput out = C::update(p, law.effect_parameters, in, state);
-            force = out.normal.force;
-            velocity = half - 0.5 * dt * force / effective_mass;
-            const bool separated = out.normal.branch == Branch::separated;
+            shortfall += dt - step_over(dt);
+            const double overlap = now.overlap, velocity = now.velocity, force = now.force;
+            const bool separated = now.separated;
             touched = touched || !separated;
             result.max_overlap = std::max(result.max_overlap, overlap);
             result.max_force = std::max(result.max_force, force);
             // The contact is over once the law says separated while the bodies move apart.
             if (touched && separated && velocity < 0.0) {
-                result.steps = step;
-                result.contact_time = step * dt;
+                result.steps = updates;
+                result.contact_time = step * dt - shortfall;
                 result.restitution = -velocity / impact_velocity;
                 return result;
             }
@@ -132,8 +191,8 @@ ImpactResult normal_impact(const AnyLaw& law, double effective_radius, double ef
                 const bool at_rest = std::fabs(velocity) < 1e-6 * impact_velocity &&
                                      std::fabs(force) * dt < 1e-6 * impact_velocity * effective_mass;
                 if (!separated && ((receding && velocity > 0.0) || at_rest)) {
-                    result.steps = step;
-                    result.contact_time = step * dt;
+                    result.steps = updates;
+                    result.contact_time = step * dt - shortfall;
                     result.restitution = 0.0;
                     return result;
                 }

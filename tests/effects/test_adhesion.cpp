@@ -140,11 +140,10 @@ TEST(Adhesion, DissimilarSpheresUseTheEffectiveModulusAndRadius) {
 
 // Elastic JKR impact: approach from δ = 0 and separation at δ_f dissipate W = −∫_{δ_f}^{0} F dδ (the loading and
 // unloading curves coincide for δ > 0). Sticking velocity ½ m* V_s² = W, restitution e² = 1 − (V_s/V)².
-TEST(Adhesion, ElasticStickingVelocityAndRestitutionMatchTheEnergyOfTheJkrCycle) {
-    const ref::Pair pair = soft_pair();
-    const double R = 10e-6, mass = 1000 * 4.0 / 3.0 * M_PI * R * R * R;
-    const Jkr jkr{pair.effective_modulus(), 2 * gamma_default, R};
-    // W by Simpson's rule over the contact radius, from the end of the curve to δ = 0.
+// The energy an elastic JKR contact keeps on the way out, W = −∫ F dδ from δ = 0 down to the end of the curve: the
+// impact's sticking velocity is V_s = √(2W/m*) (Thornton & Ning 1998). Simpson's rule over the contact radius.
+namespace {
+double jkr_cycle_work(const Jkr& jkr) {
     const double a0 = jkr.radius_at(0.0), a_f = jkr.end_radius();
     const int n = 20000;
     double work = 0;
@@ -153,8 +152,15 @@ TEST(Adhesion, ElasticStickingVelocityAndRestitutionMatchTheEnergyOfTheJkrCycle)
         const double dd_da = (jkr.overlap(a + h) - jkr.overlap(a - h)) / (2 * h);
         work -= (k == 0 || k == n ? 1 : (k % 2 ? 4 : 2)) * jkr.force(a) * dd_da;
     }
-    work *= (a0 - a_f) / n / 3;
-    const double v_stick = std::sqrt(2 * work / mass);
+    return work * (a0 - a_f) / n / 3;
+}
+}  // namespace
+
+TEST(Adhesion, ElasticStickingVelocityAndRestitutionMatchTheEnergyOfTheJkrCycle) {
+    const ref::Pair pair = soft_pair();
+    const double R = 10e-6, mass = 1000 * 4.0 / 3.0 * M_PI * R * R * R;
+    const Jkr jkr{pair.effective_modulus(), 2 * gamma_default, R};
+    const double v_stick = std::sqrt(2 * jkr_cycle_work(jkr) / mass);
     auto law = adhesive_law(EPC_LAW_HERTZ, pair);
     for (double ratio : {1.1, 1.5, 3.0, 10.0}) {
         epc_impact_result r{};
@@ -168,6 +174,47 @@ TEST(Adhesion, ElasticStickingVelocityAndRestitutionMatchTheEnergyOfTheJkrCycle)
         ASSERT_EQ(epc_normal_impact(law.get(), R, mass, ratio * v_stick, 0.0, &r), EPC_OK) << epc_last_error();
         EXPECT_EQ(r.restitution, 0.0) << "V/V_s = " << ratio << ": stuck";
     }
+}
+
+// Far below the sticking velocity the bodies fall into the adhesive well with a speed many times their impact speed,
+// and the force jumps where the contact forms (by −(4/3) π w R* for JKR, −2π w R* for DMT): an impact at
+// V/V_s = 10⁻³ must stick like one at 0.9, and one just above V_s must keep e² = 1 − (V_s/V)².
+TEST(Adhesion, ImpactsFarBelowTheStickingVelocityStickAndJustAboveItKeepTheJkrRestitution) {
+    const ref::Pair pair = soft_pair();
+    const double R = 10e-6, mass = 1000 * 4.0 / 3.0 * M_PI * R * R * R;
+    const double v_stick = std::sqrt(2 * jkr_cycle_work(Jkr{pair.effective_modulus(), 2 * gamma_default, R}) / mass);
+    auto law = adhesive_law(EPC_LAW_HERTZ, pair);
+    for (double ratio : {1e-3, 1e-2, 0.1, 0.5}) {
+        epc_impact_result r{};
+        r.struct_size = sizeof r;
+        ASSERT_EQ(epc_normal_impact(law.get(), R, mass, ratio * v_stick, 0.0, &r), EPC_OK) << epc_last_error();
+        EXPECT_EQ(r.restitution, 0.0) << "V/V_s = " << ratio << ": stuck";
+    }
+    for (double ratio : {1.02, 1.05}) {
+        epc_impact_result r{};
+        r.struct_size = sizeof r;
+        ASSERT_EQ(epc_normal_impact(law.get(), R, mass, ratio * v_stick, 0.0, &r), EPC_OK) << epc_last_error();
+        EXPECT_NEAR(r.restitution, std::sqrt(1 - 1 / (ratio * ratio)), 2e-3) << "V/V_s = " << ratio;
+    }
+}
+
+// The case a fuzzed sequence found: a light sphere (m* = 1.36e-9 kg, R* = 4.6 cm, E = 5.2 MPa) at 2.7 cm/s on a rigid
+// flat with Γ = 0.126 J/m², a hundredth of its JKR sticking velocity. With DMT it rebounded with e = 1.52; an elastic
+// DMT contact is conservative (Hertz plus a constant pull while the bodies touch: the pull's work on the way in is
+// returned on the way out), so e = 1. With JKR it sticks.
+TEST(Adhesion, ALightSlowSphereReboundsWithEOneUnderDmtAndSticksUnderJkr) {
+    const ref::Pair found{5164210.6713943304, 0.42567811591755389, 6210.7353929557685, true, 0, 0, 0};
+    const double gamma = 0.12643036137424715, R = 0.046111206479886709, mass = 1.3595864642374376e-09;
+    const double v = 0.026849735950212894;
+    ASSERT_LT(v, 1e-2 * std::sqrt(2 * jkr_cycle_work(Jkr{found.effective_modulus(), 2 * gamma, R}) / mass));
+    epc_impact_result r{};
+    r.struct_size = sizeof r;
+    auto dmt = adhesive_law(EPC_LAW_HERTZ, found, gamma, EPC_ADHESION_DMT);
+    ASSERT_EQ(epc_normal_impact(dmt.get(), R, mass, v, 0.0, &r), EPC_OK) << epc_last_error();
+    EXPECT_NEAR(r.restitution, 1.0, 1e-3);
+    auto jkr = adhesive_law(EPC_LAW_HERTZ, found, gamma, EPC_ADHESION_JKR);
+    ASSERT_EQ(epc_normal_impact(jkr.get(), R, mass, v, 0.0, &r), EPC_OK) << epc_last_error();
+    EXPECT_EQ(r.restitution, 0.0);
 }
 
 // Thornton with adhesion: after a plastic maximum the contact unloads along JKR on Thornton's R_p (Eq. 3:
