@@ -39,14 +39,8 @@ struct TimeScales {
 template <class C, class Parameters>
 TimeScales time_scales(const AnyLaw& law, const Parameters& p, double radius, double mass, double velocity) {
     const double hertz_time = hertz_contact_time(p.pair.effective_modulus, radius, mass, velocity);
-    double probe = hertz_max_overlap(p.pair.effective_modulus, radius, mass, velocity);
-    // Adhesion pulls the bodies in to about its own overlap scale δ_s whatever the speed (a slow impact falls into
-    // the adhesive well, up to y = δ/δ_s ≈ 1.3 from rest, derived from the JKR energy in effects/adhesion.hpp), and
-    // the well is stiffer there than Hertz at a slow impact's overlap: the step is set at 2 δ_s at least.
-    if constexpr (C::has_adhesion)
-        probe = std::max(probe, 2.0 * jkr_overlap_scale(p.pair.effective_modulus,
-                                                        law.effect_parameters.work_of_adhesion, radius));
-    probe = std::min(probe, law.max_overlap_ratio * radius);
+    const double probe =
+        std::min(hertz_max_overlap(p.pair.effective_modulus, radius, mass, velocity), law.max_overlap_ratio * radius);
     typename C::State fresh{};
     ContactInput in;
     in.overlap = probe;
@@ -58,7 +52,20 @@ TimeScales time_scales(const AnyLaw& law, const Parameters& p, double radius, do
     // A stiffness that underflowed at a denormal probe (v ~ 1e-320 m/s) says nothing about the contact: m*/k may
     // overflow, and the step cap must not become infinite.
     if (!std::isfinite(spring_time)) spring_time = hertz_time;
-    return TimeScales{std::min(hertz_time, spring_time), std::max(hertz_time, spring_time)};
+    double shorter = std::min(hertz_time, spring_time);
+    // Adhesion pulls the bodies in to about its own overlap scale δ_s whatever the speed (from rest to y = δ/δ_s ≈ 1.3
+    // under JKR, 1.5 under DMT, derived from their energies, effects/adhesion.hpp), where the contact is stiffer
+    // than at a slow impact's Hertz overlap. The elastic stiffness at 2 δ_s, 2E*√(2 R* δ_s) = 4√2 π w R*/δ_s, is
+    // JKR's there within 0.5 % and bounds a yielded law's: its half period bounds the step too. (The law's own
+    // stiffness would part laws that are one curve below yield, hertz and thornton, by their steps.)
+    if constexpr (C::has_adhesion) {
+        const double well = 2.0 * jkr_overlap_scale(p.pair.effective_modulus, law.effect_parameters.work_of_adhesion,
+                                                    radius);
+        const double well_stiffness = 2.0 * p.pair.effective_modulus * std::sqrt(radius * std::min(well, law.max_overlap_ratio * radius));
+        const double well_time = M_PI * std::sqrt(mass / well_stiffness);
+        if (std::isfinite(well_time)) shorter = std::min(shorter, well_time);
+    }
+    return TimeScales{shorter, std::max(hertz_time, spring_time)};
 }
 
 }  // namespace

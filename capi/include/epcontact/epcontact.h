@@ -399,7 +399,8 @@ EPC_API int32_t epc_batch_update(const epc_law* law, const epc_batch* batch);
  * times / 10^6 (a finer step fails EPC_ERR_INVALID_ARGUMENT). Fails EPC_ERR_NO_CONVERGENCE if the contact has not
  * ended within 100 times the longer of those two times, or 10^7 steps: no call runs for more than about a second.
  * With EPC_EFFECT_ADHESION, bodies that move apart and approach again while still in contact are stuck:
- * restitution 0; k is then taken at twice the JKR overlap scale at least, and a step over which the force changes
+ * restitution 0; dt is then also at most π √(m* / k_w) / 2000, k_w the elastic stiffness at twice the JKR overlap
+ * scale (adhesion pulls a slow impact that deep), and a step over which the force changes
  * by more than 1e-5 m* v / dt (the jumps where the adhesive contact forms and ends) is taken again in halves
  * (docs/physics.md, impact): `steps` counts every update.
  * Inputs are within the magnitude bounds of docs/bad_input.md (impact_velocity <= 1e6 m/s, ...).

@@ -20,7 +20,8 @@ struct ImpactResult {
 // Hertz contact duration t_H = 2.94 δ_max / v with δ_max = (15 m* v² / (16 E* √R*))^{2/5} (Johnson 1985, Sect. 11.4),
 // i.e. t_H = 2.868 (m*² / (R* E*² v))^{1/5}. The automatic time step is min(t_H, π √(m*/k)) / 2000, with k the
 // law's stiffness at the Hertz maximum overlap (so a law much stiffer than Hertz is still resolved).
-// With adhesion the probe is at 2 δ_s at least and the step adapts to the adhesive force's jumps (impact.cpp).
+// With adhesion the half period at the adhesive well's depth bounds it too, and the step adapts to the adhesive
+// force's jumps (impact.cpp).
 // Inputs: R*, m*, v within the magnitude bounds of input_bounds.hpp (v <= 1e6 m/s, m* <= 1e30 kg).
 double hertz_contact_time(double effective_modulus, double effective_radius, double effective_mass,
                           double impact_velocity);
