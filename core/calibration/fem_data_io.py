@@ -52,8 +52,14 @@ def virgin(c):
 def residual_from_tail(d, F, dmax):
     """Overlap where the force vanishes: linear extrapolation of F^(1/n) through the last two
     positive-force points (n from their local slope, clipped to [1, 1.6]) ; bracketed by the first
-    zero-force point."""
+    zero-force point. d, F are the unloading in its own order (overlap decreasing): the contact opens at the first
+    zero-force point, and a positive force after it is a contact residue of bodies already apart, not the curve
+    (r1000_nu30 holds 1.1e-4 F_max at 0.82 delta_y after the 5 delta_y maximum, whose tail opens at 1.27 delta_y:
+    taken as the curve it made rho 0.295 instead of 0.254)."""
     pos = F > 1e-6 * max(F.max(), 1e-300)
+    if (~pos).any():
+        opened = int(np.argmax(~pos)) + 1
+        d, F, pos = d[:opened], F[:opened], pos[:opened]
     dp, Fp = d[pos], F[pos]
     o = np.argsort(dp)
     dp, Fp = dp[o], Fp[o]
