@@ -1,15 +1,17 @@
 #!/usr/bin/env python3
 """Build the table of the `fem_table` law (law id 9) from epcontact's own CalculiX FEM curves.
 
-    /usr/bin/python3 core/calibration/make_fem_table.py --number 2
-        table 2 (the law's default, calibration 2) from core/calibration/fem_hemisphere: every case there with
+    /usr/bin/python3 core/calibration/make_fem_table.py --number 3
+        table 3 (the law's default, calibration 3) from core/calibration/fem_hemisphere: every case there with
         role fit and kind cyclic, whichever exist, so re-running this one command after new grid cases rebuilds it
+    /usr/bin/python3 core/calibration/make_fem_table.py --number 2
+        table 2 (calibration 2): the same method on the ten grid cases it was built from (TABLES[2]['cases'])
     /usr/bin/python3 core/calibration/make_fem_table.py --number 1
         table 1 (calibration 1, version 0.1.0) from core/calibration/fem_data
     both write core/include/epcontact/core/calibration/fem_table_data_<number>.hpp; each number has its options in
     TABLES (data folder, grid, knots, ...), which the command line can override.
 
-The description below is that of table 1; table 2 differs as follows (TABLES[2]):
+The description below is that of table 1; tables 2 and 3 differ as follows (TABLES[2], TABLES[3]):
   * data: the whole-hemisphere, finite-strain FEM (delta = approach of the centre); grid from the fit cases that
     exist (rows E/sigma_y, columns nu; today {30, 100, 300, 3000} x {0.15, 0.3, 0.45});
   * loading knots to x = 200 (38 knots, the same ratio 1.155 in x), turning-point knots
@@ -110,10 +112,16 @@ TABLES = {
     # (the softest grid materials reach delta/R = 0.1 at 17-200 delta_y, the hardest stop at 150 delta_y), a
     # turning-point knot at every FEM maximum, the finite-sphere term below and above yield, and a short case's
     # offset from its harder neighbour free in sign (finite strain stiffens the soft materials at large delta/R).
+    # Table 2 is frozen on the ten grid cases it was built from (its numbers unchanged, as a stored contact needs).
     2: dict(data='fem_hemisphere', grid_from_data=True, x_top=200.0, xm_knots=[1, 2, 5, 10, 20, 50, 100, 150, 200],
             size_term=True, offset_slope=(-0.1, 0.1), size_shape='saturating', nu_fill='row', blend='eps',
-            cap_unloading=True),
+            cap_unloading=True,
+            cases=['r100_nu15', 'r100_nu30', 'r100_nu45', 'r3000_nu30', 'r3000_nu45', 'r300_nu30', 'r300_nu45',
+                   'r30_nu15', 'r30_nu30', 'r30_nu45']),
 }
+# Table 3: table 2's method on every grid case there is (cases None: whichever `role: fit` cyclic cases exist, so
+# re-running `--number 3` after new grid cases rebuilds it).
+TABLES[3] = dict(TABLES[2], cases=None)
 
 
 def configure(rows=None, cols=None, x_top=None, xm_knots=None):
@@ -684,7 +692,8 @@ def main():
     a.data = data
     allc = io.load_all(data)
     # Fit cases: role fit, and for the data sets that say so, the cyclic grid runs (not the refinement checks).
-    fit = [c for t, c in sorted(allc.items()) if c['hdr'].get('role') == 'fit' and c['hdr'].get('kind', 'cyclic') == 'cyclic']
+    fit = [c for t, c in sorted(allc.items()) if c['hdr'].get('role') == 'fit' and c['hdr'].get('kind', 'cyclic') == 'cyclic'
+           and (preset.get('cases') is None or t in preset['cases'])]
     held = [c for t, c in sorted(allc.items()) if c['hdr'].get('role') == 'holdout']
     if grid_from_data:
         configure(rows=sorted({float(c['hdr']['E_over_sigma_y']) for c in fit}),

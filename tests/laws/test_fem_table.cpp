@@ -45,38 +45,7 @@ using epc_test::FemPoint;
 
 FemCase read_case(const std::string& name) { return epc_test::read_fem_case(name); }
 
-// Where the FEM unloading force reaches zero. The force near δ_res behaves like (δ − δ_res)^n with n ≈ 1.3–1.5, so
-// a straight line through the last two loaded points is biased (by up to 3–4 % of δ_res at 5 δ_y); instead, as
-// fem_data_io.residual_from_tail does: F^{1/n} through the two smallest-overlap loaded points is extrapolated to 0,
-// n from the local exponent of the three smallest (iterated, clipped to [1, 1.6]), bracketed below by the largest
-// zero-force point.
-double fem_residual_overlap(const std::vector<FemPoint>& unloading) {
-    double peak = 0;
-    for (const FemPoint& p : unloading) peak = std::max(peak, p.force);
-    std::vector<std::pair<double, double>> loaded;
-    double zero = -HUGE_VAL;
-    for (const FemPoint& p : unloading) {
-        if (p.force > 1e-6 * peak) loaded.push_back({p.overlap, p.force});
-        else zero = std::max(zero, p.overlap);
-    }
-    if (zero == -HUGE_VAL || loaded.size() < 3) return NAN;  // a partial unloading
-    std::sort(loaded.begin(), loaded.end());
-    const auto [d1, F1] = loaded[0];
-    const auto [d2, F2] = loaded[1];
-    const auto [d3, F3] = loaded[2];
-    double n = 1.3, dr = 0;
-    for (int it = 0; it < 50; ++it) {
-        const double a1 = std::pow(F1, 1 / n), a2 = std::pow(F2, 1 / n);
-        dr = d1 - a1 * (d2 - d1) / (a2 - a1);
-        if (d3 - dr <= 0 || d2 - dr <= 0) break;
-        const double next = std::clamp(std::log(F3 / F2) / std::log((d3 - dr) / (d2 - dr)), 1.0, 1.6);
-        if (std::fabs(next - n) < 1e-6) break;
-        n = next;
-    }
-    const double a1 = std::pow(F1, 1 / n), a2 = std::pow(F2, 1 / n);
-    dr = d1 - a1 * (d2 - d1) / (a2 - a1);
-    return std::max(dr, zero);
-}
+using epc_test::fem_residual_overlap;
 
 struct Errors {
     double loading_max = 0, loading_rms = 0, unloading = 0, unloading_shape = 0, reloading = 0, reloading_shape = 0,
@@ -184,10 +153,10 @@ TEST(FemTableCatalogue, IdNameAndState) {
     const char* slot = nullptr;
     ASSERT_EQ(epc_law_state_slot_name(law.get(), 0, &slot), EPC_OK);
     EXPECT_STREQ(slot, "max_overlap_m");
-    // One law parameter since table 2: `calibration` 0 (the newest), 1 or 2; anything else is rejected by name.
-    for (double ok : {0.0, 1.0, 2.0})
+    // One law parameter since table 2: `calibration` 0 (the newest), 1, 2 or 3; anything else is rejected by name.
+    for (double ok : {0.0, 1.0, 2.0, 3.0})
         EXPECT_EQ(lawref::create_status(EPC_LAW_FEM_TABLE, lawref::steel_on_flat(), {ok}), EPC_OK) << ok;
-    for (double bad : {3.0, -1.0, 1.5, double(NAN)}) {
+    for (double bad : {4.0, -1.0, 1.5, double(NAN)}) {
         EXPECT_EQ(lawref::create_status(EPC_LAW_FEM_TABLE, lawref::steel_on_flat(), {bad}), EPC_ERR_INVALID_ARGUMENT)
             << bad;
         EXPECT_NE(std::string(epc_last_error()).find("parameters[0]"), std::string::npos) << epc_last_error();
@@ -259,7 +228,7 @@ TEST(FemTable, Table1IsHertzBelowYieldAndC1There) {
 
 TEST(FemTable, LoadingIsMonotoneAndSmoothFarBeyondTheTable) {
     // Through the table and its tangent extrapolation (x > 100), at materials inside and outside the FEM grid.
-    for (const double calibration : {1.0, 2.0})
+    for (const double calibration : {1.0, 2.0, 3.0})
     for (const lawref::Body& b : {lawref::Body{210e9, 0.3, 1e9}, lawref::Body{100e9, 0.25, 1e6},
                                   lawref::Body{100e9, 0.45, 10e9}, lawref::Body{70e9, 0.0, 0.5e9},
                                   lawref::Body{200e9, 0.3, 200e9 / 30}, lawref::Body{200e9, 0.3, 200e9 / 3000},
@@ -286,7 +255,7 @@ TEST(FemTable, LoadingIsMonotoneAndSmoothFarBeyondTheTable) {
 TEST(FemTable, UnloadingStartsAtTheMaximumEndsAtTheResidualAndReloadingRejoins) {
   for (const lawref::Pair& pair : {lawref::steel_on_flat(), lawref::Pair{{200e9, 0.3, 200e9 / 30}, true, {0, 0, 0}},
                                    lawref::identical({70e9, 0.33, 0.3e9})})
-  for (const double calibration : {1.0, 2.0}) {
+  for (const double calibration : {1.0, 2.0, 3.0}) {
     SCOPED_TRACE("calibration " + std::to_string(calibration));
     auto law = lawref::make_law(EPC_LAW_FEM_TABLE, pair, {calibration});
     const double R = 5e-3, dy = lawref::scales(law.get(), R).yield_overlap;
@@ -325,7 +294,7 @@ TEST(FemTable, UnloadingStartsAtTheMaximumEndsAtTheResidualAndReloadingRejoins) 
 }
 
 TEST(FemTable, ResidualOverlapGrowsWithTheMaximumAndStaysBelowIt) {
-  for (const double calibration : {1.0, 2.0}) {
+  for (const double calibration : {1.0, 2.0, 3.0}) {
     SCOPED_TRACE("calibration " + std::to_string(calibration));
     auto law = lawref::make_law(EPC_LAW_FEM_TABLE, lawref::steel_on_flat(), {calibration});
     const double R = 5e-3, dy = lawref::scales(law.get(), R).yield_overlap;
@@ -351,7 +320,7 @@ TEST(FemTable, LoadUnloadReloadCyclesCreateNoEnergy) {
                                    lawref::Pair{{200e9, 0.3, 200e9 / 10}, true, {0, 0, 0}},
                                    lawref::Pair{{200e9, 0.49, 200e9 / 1e5}, true, {0, 0, 0}},
                                    lawref::identical({70e9, 0.33, 0.3e9})})
-  for (const double calibration : {1.0, 2.0}) {
+  for (const double calibration : {1.0, 2.0, 3.0}) {
     SCOPED_TRACE("calibration " + std::to_string(calibration) + ", E/sigma_y " +
                  std::to_string(pair.b1.E / pair.b1.sy));
     auto law = lawref::make_law(EPC_LAW_FEM_TABLE, pair, {calibration});
@@ -508,22 +477,82 @@ TEST(FemTable2AgainstFem, BeyondTheTableTheErrorIsReportedNotHidden) {
     EXPECT_LE(e.unloading_beyond, 0.27);    // measured 23.2 % of F_max
 }
 
-TEST(FemTable2, CalibrationZeroIsTheNewestAndOneKeepsTable1) {
+// ---------------------------------------------------------------------------------------------------- table 3
+// Table 3 (calibration 3, the default): table 2's method on every grid case of the folder (make_fem_table.py
+// --number 3 takes whichever exist), the same held-out cases.
+TEST(FemTable3AgainstFem, ReproducesEveryGridCase) {
+    const std::vector<std::string> fit = hemisphere_cases("fit"), inputs = table_inputs("fem_table_data_3.hpp");
+    for (const std::string& name : fit)
+        EXPECT_NE(std::find(inputs.begin(), inputs.end(), name), inputs.end())
+            << name << ": a grid case that is not in table 3 (run make_fem_table.py --number 3)";
+    ASSERT_GE(inputs.size(), 14u);
+    for (const std::string& name : inputs) {
+        const Errors e = compare(hemisphere + name, "fit", 3, table2_top);
+        EXPECT_LE(e.loading_rms, 0.006) << name;
+        EXPECT_LE(e.loading_max, 0.027) << name;  // measured 2.58 % (r300_nu15, the sawtooth), else <= 2.31 %
+        EXPECT_LE(e.elastic_max, 0.006) << name;
+        EXPECT_LE(e.residual, 0.015) << name;
+        EXPECT_LE(e.unloading_shape, 0.02) << name;
+        EXPECT_LE(e.unloading, 0.025) << name;
+        EXPECT_LE(e.reloading_shape, 0.02) << name;
+        EXPECT_LE(e.reloading, 0.025) << name;
+        EXPECT_GE(e.residuals, 3) << name;
+    }
+}
+
+TEST(FemTable3AgainstFem, HeldOutCases) {
+    // Measured limits. Against table 2 the ν = 0.15 column now has FEM at E/σ_y 300 and 1000 where table 2 filled
+    // it from the ν-effect of other rows, and E/σ_y 1000 is a row: r60_nu22 and r150_nu35 (ν between 0.15 and 0.3,
+    // 0.3 and 0.45) come closer (loading 5.12 -> 3.21 %, 3.51 -> 2.76 %; r60's unloading 9.42 -> 5.33 % of F_max).
+    struct Limits {
+        double loading_max, loading_rms, residual, unloading, reloading;
+    };
+    const std::map<std::string, Limits> limits = {
+        {"r150_nu35.csv", {0.029, 0.007, 0.01, 0.035, 0.035}},  // measured 2.76, 0.60, 0.88, 3.36, 3.36 %
+        {"r60_nu22.csv", {0.034, 0.008, 0.02, 0.056, 0.01}},    // measured 3.21, 0.73, 1.76, 5.33, 0.85 %
+        {"r500_nu30.csv", {0.022, 0.005, 0.006, 0.008, 0.004}}, // measured 2.03, 0.45, 0.48, 0.67, 0.26 %
+    };
+    const std::vector<std::string> cases = hemisphere_cases("holdout");
+    ASSERT_GE(cases.size(), 3u);
+    for (const std::string& name : cases) {
+        const Errors e = compare(hemisphere + name, "holdout", 3, table2_top);
+        const Limits l = limits.count(name) ? limits.at(name) : limits.at("r150_nu35.csv");
+        EXPECT_LE(e.loading_max, l.loading_max) << name;
+        EXPECT_LE(e.loading_rms, l.loading_rms) << name;
+        EXPECT_LE(e.elastic_max, 0.006) << name;
+        EXPECT_LE(e.residual, l.residual) << name;
+        EXPECT_LE(e.unloading, l.unloading) << name;
+        EXPECT_LE(e.reloading, l.reloading) << name;
+        EXPECT_GE(e.residuals, 2) << name;
+    }
+    // Beyond every grid case's data (r150_nu35 to 422 δ_y) the table's tangent, as for table 2.
+    const Errors beyond = compare(std::string(hemisphere) + "r150_nu35.csv", "holdout", 3, table2_top);
+    EXPECT_LE(beyond.loading_max_beyond, 0.12);  // measured 11.2 %
+    EXPECT_LE(beyond.unloading_beyond, 0.22);    // measured 20.4 % of F_max
+}
+
+TEST(FemTable3, CalibrationZeroIsTheNewestAndTwoAndOneKeepTheirTables) {
     const lawref::Pair pair = lawref::identical({70e9, 0.33, 0.3e9});
     auto newest = lawref::make_law(EPC_LAW_FEM_TABLE, pair), zero = lawref::make_law(EPC_LAW_FEM_TABLE, pair, {0.0}),
-         two = lawref::make_law(EPC_LAW_FEM_TABLE, pair, {2.0}), one = lawref::make_law(EPC_LAW_FEM_TABLE, pair, {1.0});
-    const double R = 2.5e-3, dy = lawref::scales(two.get(), R).yield_overlap;
+         three = lawref::make_law(EPC_LAW_FEM_TABLE, pair, {3.0}), two = lawref::make_law(EPC_LAW_FEM_TABLE, pair, {2.0}),
+         one = lawref::make_law(EPC_LAW_FEM_TABLE, pair, {1.0});
+    const double R = 2.5e-3, dy = lawref::scales(three.get(), R).yield_overlap;
     auto c0 = lawref::make_contact(newest.get(), R), cz = lawref::make_contact(zero.get(), R),
-         c2 = lawref::make_contact(two.get(), R), c1 = lawref::make_contact(one.get(), R);
-    double largest_difference = 0;
+         c3 = lawref::make_contact(three.get(), R), c2 = lawref::make_contact(two.get(), R),
+         c1 = lawref::make_contact(one.get(), R);
+    double from_table1 = 0, from_table2 = 0;
     for (double x : {0.5, 3.0, 20.0, 12.0, 25.0, 60.0, 10.0, 0.0, 80.0}) {
-        const double f2 = lawref::force_at(c2.get(), x * dy);
-        EXPECT_EQ(lawref::force_at(c0.get(), x * dy), f2) << x;
-        EXPECT_EQ(lawref::force_at(cz.get(), x * dy), f2) << x;
-        const double f1 = lawref::force_at(c1.get(), x * dy);
-        if (f2 > 0) largest_difference = std::max(largest_difference, std::fabs(f1 / f2 - 1));
+        const double f3 = lawref::force_at(c3.get(), x * dy);
+        EXPECT_EQ(lawref::force_at(c0.get(), x * dy), f3) << x;
+        EXPECT_EQ(lawref::force_at(cz.get(), x * dy), f3) << x;
+        const double f1 = lawref::force_at(c1.get(), x * dy), f2 = lawref::force_at(c2.get(), x * dy);
+        if (f3 > 0) {
+            from_table1 = std::max(from_table1, std::fabs(f1 / f3 - 1));
+            from_table2 = std::max(from_table2, std::fabs(f2 / f3 - 1));
+        }
     }
-    EXPECT_GT(largest_difference, 0.005);  // two different FEM data sets
+    EXPECT_GT(from_table1, 0.005);  // two different FEM data sets
+    EXPECT_GT(from_table2, 0.0);    // the same FEM, more grid cases: E/σ_y 300 at ν 0.33 blends new cells
 }
 
 TEST(FemTable2, FiniteSphereTermIsC1AtYieldAndVanishesForHardMaterials) {

@@ -31,7 +31,7 @@ using epc_test::FemPoint;
 FemCase read_case(const std::string& name) { return epc_test::read_fem_case(name); }
 
 // Where the FEM unloading force reaches zero: the last two loaded points extrapolated to F = 0.
-double fem_residual_overlap(const std::vector<FemPoint>& unloading) {
+double linear_residual_overlap(const std::vector<FemPoint>& unloading) {
     for (size_t k = 1; k < unloading.size(); ++k)
         if (unloading[k].force <= 0.0 && k >= 2) {
             const FemPoint& a = unloading[k - 2];
@@ -97,7 +97,7 @@ void check_held_out_case(const std::string& file) {
     EXPECT_LE(worst_reloading, 0.035) << file;
     int full_unloadings = 0;
     for (const auto& [cycle, unloading] : unloading_of_cycle) {
-        const double fem_residual = fem_residual_overlap(unloading);
+        const double fem_residual = linear_residual_overlap(unloading);
         if (std::isnan(fem_residual)) continue;  // a partial unloading
         ASSERT_TRUE(law_residual_of_cycle.count(cycle)) << file << " cycle " << cycle;
         EXPECT_NEAR(law_residual_of_cycle[cycle], fem_residual, 0.03 * fem_residual) << file << " cycle " << cycle;

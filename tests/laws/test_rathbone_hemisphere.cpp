@@ -77,38 +77,7 @@ std::vector<double> polynomial_trend(const std::vector<double>& z_in, const std:
     return out;
 }
 
-// δ_res of one FEM unloading (NaN for a partial one, whose force never reaches zero): the FEM's method
-// (core/calibration/fem_data_io.residual_from_tail): forces below 1e-6 F_max count as zero (the contact's numerical
-// zero); through the three loaded points of least overlap d1 < d2 < d3, F ∝ (d − δ_res)^n, with n from their local
-// slope (clipped to [1, 1.6]) and δ_res from the two lowest, bracketed by the largest zero-force overlap.
-double fem_residual_overlap(const std::vector<FemPoint>& unloading) {
-    double fmax = 0;
-    for (const FemPoint& p : unloading) fmax = std::max(fmax, p.force);
-    std::vector<std::pair<double, double>> loaded;
-    double zero = -1;
-    for (const FemPoint& p : unloading) {
-        if (p.force > 1e-6 * fmax) loaded.push_back({p.overlap, p.force});
-        else zero = std::max(zero, p.overlap);
-    }
-    if (zero < 0 || loaded.size() < 3) return NAN;
-    std::sort(loaded.begin(), loaded.end());
-    const auto [d1, f1] = loaded[0];
-    const auto [d2, f2] = loaded[1];
-    const auto [d3, f3] = loaded[2];
-    auto through = [&](double n) {
-        const double a1 = std::pow(f1, 1 / n), a2 = std::pow(f2, 1 / n);
-        return d1 - a1 * (d2 - d1) / (a2 - a1);
-    };
-    double n = 1.3;
-    for (int it = 0; it < 50; ++it) {
-        const double dr = through(n);
-        if (d3 - dr <= 0 || d2 - dr <= 0) break;
-        const double next = std::clamp(std::log(f3 / f2) / std::log((d3 - dr) / (d2 - dr)), 1.0, 1.6);
-        if (std::fabs(next - n) < 1e-6) break;
-        n = next;
-    }
-    return std::max(through(n), zero);
-}
+using epc_test::fem_residual_overlap;
 
 struct Errors {
     double loading_raw = 0, loading_trend = 0, residual = 0, unloading = 0, reloading = 0;

@@ -1,12 +1,14 @@
 // fem_table: the accurate-but-expensive reference law (docs/physics.md "fem_table"): it interpolates epcontact's OWN
 // CalculiX FEM curves of an elastic–perfectly plastic sphere on a rigid flat directly, instead of a fitted closed
-// form. Two tables, chosen by the law parameter `calibration` (0 = the newest = 2, the default):
+// form. Three tables, chosen by the law parameter `calibration` (0 = the newest = 3, the default):
 //  * table 1 (calibration 1, the table of version 0.1.0, numbers unchanged): core/calibration/fem_data, the
 //    truncated-region, small-strain FEM with a compliance-corrected overlap; held out r200_nu30, r300_nu25;
 //  * table 2 (calibration 2): core/calibration/fem_hemisphere, the whole hemisphere with finite strain (NLGEOM),
 //    δ = the approach of the sphere's centre (what a DEM code calls the overlap); held out r60_nu22, r150_nu35,
-//    r500_nu30 (tests/laws/test_fem_table.cpp measures the error on them).
-// Both are generated structs calibration/fem_table_data_<n>.hpp, written by core/calibration/make_fem_table.py
+//    r500_nu30 (tests/laws/test_fem_table.cpp measures the error on them); built from ten grid cases, frozen;
+//  * table 3 (calibration 3): table 2's method on every grid case of core/calibration/fem_hemisphere (fourteen:
+//    the rows E/σ_y 30, 100, 300, 1000, 3000, each at ν 0.15, 0.3, 0.45 but r3000_nu15), the same held-out cases.
+// All are generated structs calibration/fem_table_data_<n>.hpp, written by core/calibration/make_fem_table.py
 // --number n (one command each, deterministic) from the FEM cases with role `fit` only. Method, fills and
 // continuations of the tables: the generator's docstring and core/calibration/README.md.
 //
@@ -75,6 +77,7 @@
 #include "epcontact/core/laws/common/yielding_body.hpp"
 #include "epcontact/core/calibration/fem_table_data_1.hpp"
 #include "epcontact/core/calibration/fem_table_data_2.hpp"
+#include "epcontact/core/calibration/fem_table_data_3.hpp"
 
 namespace epcontact {
 
@@ -84,7 +87,7 @@ struct FemTable {
     static constexpr const char* source =
         "interpolation of epcontact's own CalculiX FEM curves (elastic-perfectly plastic sphere on a rigid flat, "
         "core/include/epcontact/core/calibration/fem_table_data_<n>.hpp from make_fem_table.py): monotone cubic Hermite in delta/delta_y, "
-        "linear in the material (ln(E'/sigma_y) for table 1, delta_y/R for table 2) and nu, FEM residual overlaps "
+        "linear in the material (ln(E'/sigma_y) for table 1, delta_y/R for tables 2 and 3) and nu, FEM residual overlaps "
         "and unloading shapes";
     static constexpr bool closed_form = false;  // a table, not a formula (still no per-step iteration)
     static constexpr bool yields = true;
@@ -92,18 +95,22 @@ struct FemTable {
     static constexpr std::array<const char*, 3> slot_names{"max_overlap_m", "max_force_N", "elastic_recovery_m_or_0"};
     static constexpr std::array<ParameterSpec, 1> parameter_specs{choice_parameter(
         "calibration",
-        "FEM table: 0 the newest (= 2), 1 table 1 of version 0.1.0 (truncated-region, small-strain FEM), 2 table 2 "
-        "(whole hemisphere, finite strain, centre approach)",
-        3)};
-    static constexpr int newest_calibration = 2;
+        "FEM table: 0 the newest (= 3), 1 table 1 of version 0.1.0 (truncated-region, small-strain FEM), 2 table 2 "
+        "(whole hemisphere, finite strain, centre approach; ten grid cases), 3 table 3 (the same FEM, every grid case)",
+        4)};
+    static constexpr int newest_calibration = 3;
     using State = std::array<double, state_size>;
 
     // The tables (calibration/fem_table_data_<n>.hpp); each law blends one of them, with its own dimensions.
     using Table1 = calibration::FemTableData1;
     using Table2 = calibration::FemTableData2;
-    static constexpr int max_nx = std::max(Table1::nx, Table2::nx);
-    static constexpr int max_nxm = std::max(Table1::nxm, Table2::nxm);
-    static constexpr int max_ns = std::max(Table1::ns, Table2::ns);
+    using Table3 = calibration::FemTableData3;
+    static constexpr int max_nx = std::max({Table1::nx, Table2::nx, Table3::nx});
+    static constexpr int max_nxm = std::max({Table1::nxm, Table2::nxm, Table3::nxm});
+    static constexpr int max_ns = std::max({Table1::ns, Table2::ns, Table3::ns});
+    // Tables 2 and 3 (the whole-hemisphere, finite-strain FEM) carry the finite-sphere factor; table 1 does not.
+    template <class T>
+    static constexpr bool finite_sphere = !std::is_same_v<T, Table1>;
 
     struct Parameters {
         using law = FemTable;
@@ -111,8 +118,8 @@ struct FemTable {
         double yield_ratio;         // δ_y / R*
         double yield_force_factor;  // F_y / R*² = (4/3) E* (δ_y/R*)^{3/2}
         double root_yield_ratio;    // √(δ_y/R*)
-        int calibration;            // the table: 1 or 2
-        double size_term;           // K of the finite-sphere factor 1 + K h(x) (table 2; 0 for table 1)
+        int calibration;            // the table: 1, 2 or 3
+        double size_term;           // K of the finite-sphere factor 1 + K h(x) (tables 2, 3; 0 for table 1)
         double knots_per_log;       // (nx − 1)/ln x[nx − 1]: the knot interval of x is ⌊ln x · this⌋ (± 1); the
                                     // knots themselves come from the table type (update_with<T>)
         double log_xm_step[max_nxm];  // ln(xm[k + 1]/xm[k]): the unloading weight then costs one log per step, not two
@@ -193,30 +200,38 @@ struct FemTable {
         p.size_term = 0.0;
         int j;
         double w_nu;
-        if (p.calibration == 1) {
+        if (p.calibration == 1)
             blend<Table1, false>(p, lambda, body.poisson_ratio, j, w_nu);
-        } else {
-            using T = Table2;
-            blend<T, true>(p, lambda, body.poisson_ratio, j, w_nu);
-            // K = κ(ν) √ε: κ linear in ν between the columns (clamped, the weights of the blend), √ε of the flat
-            // problem of the yielding body, √(δ_y/R*) E*/E' (exact on a rigid flat and for identical spheres),
-            // taken at the softest tabulated E/σ_y when the material is softer (no extrapolation in material).
-            const double kappa = (1.0 - w_nu) * T::kappa[j] + w_nu * T::kappa[j + 1];
-            const double nu = std::clamp(body.poisson_ratio, T::nu[0], T::nu[T::cols - 1]);
-            const double lambda_soft = std::log(T::e_over_sigma_y[0] / (1.0 - nu * nu));
-            const double root_eps = p.root_yield_ratio * p.pair.effective_modulus / body.plane_strain_modulus *
-                                    std::min(1.0, std::exp(lambda - lambda_soft));
-            p.size_term = kappa * root_eps;
-        }
+        else if (p.calibration == 2)
+            blend_finite_sphere<Table2>(p, body, lambda, j, w_nu);
+        else
+            blend_finite_sphere<Table3>(p, body, lambda, j, w_nu);
         // Exact anchors (the blend of equal values may differ from them in the last bit).
         p.f[0] = 1.0;
         p.df[0] = 1.5;
         p.rho[0] = 0.0;
         if (p.calibration == 1)
             set_residual_tail<Table1>(p);
-        else
+        else if (p.calibration == 2)
             set_residual_tail<Table2>(p);
+        else
+            set_residual_tail<Table3>(p);
         return p;
+    }
+
+    // The blend of a finite-strain table (2 or 3) and its finite-sphere term.
+    template <class T>
+    static void blend_finite_sphere(Parameters& p, const YieldingBody& body, double lambda, int& j, double& w_nu) {
+        blend<T, true>(p, lambda, body.poisson_ratio, j, w_nu);
+        // K = κ(ν) √ε: κ linear in ν between the columns (clamped, the weights of the blend), √ε of the flat
+        // problem of the yielding body, √(δ_y/R*) E*/E' (exact on a rigid flat and for identical spheres),
+        // taken at the softest tabulated E/σ_y when the material is softer (no extrapolation in material).
+        const double kappa = (1.0 - w_nu) * T::kappa[j] + w_nu * T::kappa[j + 1];
+        const double nu = std::clamp(body.poisson_ratio, T::nu[0], T::nu[T::cols - 1]);
+        const double lambda_soft = std::log(T::e_over_sigma_y[0] / (1.0 - nu * nu));
+        const double root_eps = p.root_yield_ratio * p.pair.effective_modulus / body.plane_strain_modulus *
+                                std::min(1.0, std::exp(lambda - lambda_soft));
+        p.size_term = kappa * root_eps;
     }
 
     // Cubic Hermite on [x0, x0 + h] with values y0, y1 and slopes m0, m1 at t = (x − x0)/h: value and d/dx.
@@ -226,12 +241,12 @@ struct FemTable {
         slope = 6.0 * t * (t - 1.0) * (y0 - y1) / h + u * (1.0 - 3.0 * t) * m0 + t * (3.0 * t - 2.0) * m1;
     }
 
-    // Virgin curve F/F_y and its x-derivative at x = δ/δ_y, with the finite-sphere factor 1 + K h(x) of table 2:
+    // Virgin curve F/F_y and its x-derivative at x = δ/δ_y, with the finite-sphere factor 1 + K h(x) of tables 2, 3:
     // h = √x below yield, 1.5 − 0.5/x beyond (value 1 and slope 1/2 at x = 1 on both sides: C¹).
     template <class T>
     static void virgin_shape(const Parameters& p, double x, double& f, double& dfdx) {
         table_shape<T>(p, x, f, dfdx);
-        if constexpr (std::is_same_v<T, Table2>) {  // table 1 has no finite-sphere factor
+        if constexpr (finite_sphere<T>) {  // table 1 has no finite-sphere factor
             double h, dh;
             if (x <= 1.0) {
                 h = std::sqrt(x);
@@ -360,7 +375,7 @@ struct FemTable {
         NormalResponse out;
         out.force = s[1] * g;
         out.stiffness = s[1] * dg / (2.0 * sr * s[2]);  // dF/dδ = F_m g'(s) ds/dr dr/dδ, ds/dr = 1/(2s)
-        if constexpr (std::is_same_v<T, Table2>) {  // never above the virgin curve (near yield 1 + K h(x) lifts it)
+        if constexpr (finite_sphere<T>) {  // never above the virgin curve (near yield 1 + K h(x) lifts it)
             const NormalResponse v = loading<T>(p, radius, overlap);
             if (v.force < out.force) {
                 out.force = v.force;
@@ -372,7 +387,11 @@ struct FemTable {
         return out;
     }
     static NormalResponse update(const Parameters& p, double radius, double overlap, State& s) {
-        return p.calibration == 1 ? update_with<Table1>(p, radius, overlap, s) : update_with<Table2>(p, radius, overlap, s);
+        switch (p.calibration) {
+        case 1: return update_with<Table1>(p, radius, overlap, s);
+        case 2: return update_with<Table2>(p, radius, overlap, s);
+        default: return update_with<Table3>(p, radius, overlap, s);
+        }
     }
 };
 
