@@ -28,6 +28,9 @@
 //    the recovered work). Measured, 5 … 150 δ_y: e −0.06 … −2.59 % (r1), −2.81 … +0.14 % (r4), −2.15 … −0.05 %
 //    (r2_e300, held out); δ_max within 0.8, 1.1, 0.7 %. The plain mapping (pair_rule = 1) gave e −13.6 % on r1 at
 //    150 δ_y.
+//  * same_r4_e300 (one material, E/σ_y 300, R1/R2 = 4): R* alone maps it (ι = 0, no pair rule); static errors
+//    loading 0.94 %, unloading 2.90 % of F_max, residual 0.83 % (bench/pair_errors.py): δ_max within 1.5 % and e
+//    within 3 %, as for same_r1_e300. Measured: e −0.29 … +2.24 % (largest at 150 δ_y), δ_max −0.20 … +0.23 %.
 //  * a pair not listed: printed only, until its static errors are measured.
 // For every impact, whatever the law's accuracy: the DEM's energy balance against the law's own quasi-static curve
 // (1e-5 of the impact energy), equal and opposite forces (momentum 1e-12 of m* v), the relative motion depending
@@ -76,6 +79,7 @@ struct PairBound {
 };
 const PairBound kPairBounds[] = {
     {"same_r1_e300", 150.0, 0.015, 0.03},
+    {"same_r4_e300", 150.0, 0.015, 0.03},
     {"hard_on_soft_r1", 150.0, 0.015, 0.03},
     {"hard_on_soft_r4", 150.0, 0.015, 0.03},
     {"hard_on_soft_r2_e300", 150.0, 0.015, 0.03},
