@@ -202,15 +202,7 @@ def run_resumable(text, workdir, timeout=6 * 3600, _fresh=False):
     names = [n for n in part_names(workdir) if os.path.exists(os.path.join(workdir, n + '.inp'))]
     wall = 0.0
     if not names:
-        # A fresh run of a folder that already lists held steps (kept from an earlier attempt) holds them from the
-        # start, in one part: a held step can fail from a restart state (r3000_nu15: the contact springs a restart
-        # regenerates leave a residual of 1e-5 N at the held step and ccx diverges from it) where the same step
-        # taken on without a restart has the contact state it ended the step before with.
-        known = held_steps(workdir)
-        first = full if not known else '\n'.join(
-            head + sum([with_restart_write(with_target(s, known[k]) if k in known else s)
-                        for k, s in enumerate(steps, start=1)], [])) + '\n'
-        wt, _ = run(first, workdir, 'job', timeout)
+        wt, _ = run(full, workdir, 'job', timeout)
         wall += wt
         names = ['job']
     else:
