@@ -107,35 +107,34 @@ inline Pack absolute(Pack x) { return Pack(hn::Abs(x.v)); }
 inline PackMask finite(Pack x) { return PackMask{hn::IsFinite(x.v)}; }
 inline Pack choose(PackMask mask, Pack a, Pack b) { return Pack(hn::IfThenElse(mask.m, a.v, b.v)); }
 inline bool any(PackMask) { return true; }  // kernels/lanes.hpp: every branch computed for a vector
-inline bool some_lane(PackMask m) { return !hn::AllFalse(D(), m.m); }  // effects/adhesion.hpp: a loop's end
+inline bool some(PackMask mask) { return !hn::AllFalse(D(), mask.m); }  // kernels/lanes.hpp: tested for real
+inline Pack truncate(Pack x) { return Pack(hn::Trunc(x.v)); }
 
-// The cube root of finite x > 0 with the bits of the scalar positive_cbrt (effects/adhesion.hpp), which has glibc's:
-// the same frexp, polynomial, Halley step and ldexp, in the same order, on every lane. The exponent arithmetic runs
-// on doubles (|xe| < 2¹¹: exact), xe / 3 truncated as C's integer division, and its remainder picks the factor.
-inline Pack positive_cbrt(Pack x) {
-    const D d;
+// kernels/lanes.hpp's log_reduce, frexp_normal and exp2_integer, the same integer operations on 64-bit lanes
+// (kernels/lane_math.hpp's exp, log and cube root).
+inline Pack log_reduce(Pack x, Pack& k) {
     const hn::RebindToUnsigned<D> du;
-    const hn::RebindToSigned<D> di;
-    // frexp: a subnormal x (x < DBL_MIN, its exponent bits 0) is scaled by 2⁵⁴ first.
-    const hn::Mask<D> subnormal = hn::Lt(x.v, hn::Set(d, 2.2250738585072014e-308));
-    auto bits = hn::BitCast(du, hn::IfThenElse(subnormal, hn::Mul(x.v, hn::Set(d, 18014398509481984.0)), x.v));
-    const hn::Vec<D> xe = hn::Sub(hn::Sub(hn::ConvertTo(d, hn::BitCast(di, hn::ShiftRight<52>(bits))), hn::Set(d, 1022.0)),
-                                  hn::IfThenElseZero(subnormal, hn::Set(d, 54.0)));
-    bits = hn::Or(hn::And(bits, hn::Set(du, 0x000fffffffffffffULL)), hn::Set(du, 1022ULL << 52));
-    const Pack xm(hn::BitCast(d, bits));
-    const Pack u = cbrt_seed(xm);
-    const Pack t2 = u * u * u;
-    const hn::Vec<D> q = hn::Trunc(hn::Div(xe, hn::Set(d, 3.0)));  // xe / 3 (exact: xe/3.0 never rounds past an integer)
-    const hn::Vec<D> r = hn::Sub(xe, hn::Mul(q, hn::Set(d, 3.0)));  // xe % 3, in −2 … 2
-    hn::Vec<D> factor = hn::Set(d, 1.0);
-    factor = hn::IfThenElse(hn::Eq(r, hn::Set(d, -2.0)), hn::Set(d, 1.0 / cbrt_square_2), factor);
-    factor = hn::IfThenElse(hn::Eq(r, hn::Set(d, -1.0)), hn::Set(d, 1.0 / cbrt_2), factor);
-    factor = hn::IfThenElse(hn::Eq(r, hn::Set(d, 1.0)), hn::Set(d, cbrt_2), factor);
-    factor = hn::IfThenElse(hn::Eq(r, hn::Set(d, 2.0)), hn::Set(d, cbrt_square_2), factor);
-    const Pack ym = u * (t2 + 2.0 * xm) / (2.0 * t2 + xm) * Pack(factor);
-    // ldexp: xe / 3 added to the exponent bits.
-    const auto shift = hn::ShiftLeft<52>(hn::BitCast(du, hn::ConvertTo(di, q)));
-    return Pack(hn::BitCast(d, hn::Add(hn::BitCast(du, ym.v), shift)));
+    const auto bits = hn::BitCast(du, x.v);
+    const auto shifted = hn::Add(bits, hn::Set(du, 0x00095F6200000000ull));
+    const auto kbits = hn::Or(hn::ShiftRight<52>(shifted), hn::Set(du, 0x4330000000000000ull));
+    k = Pack(hn::Sub(hn::BitCast(D(), kbits), hn::Set(D(), 4503599627371519.0)));
+    const auto ybits = hn::Or(hn::And(bits, hn::Set(du, 0xFFFFFFFFull)),
+                              hn::Add(hn::And(shifted, hn::Set(du, 0x000FFFFF00000000ull)),
+                                      hn::Set(du, 0x3FE6A09E00000000ull)));
+    return Pack(hn::BitCast(D(), ybits));
+}
+inline Pack frexp_normal(Pack x, Pack& e) {
+    const hn::RebindToUnsigned<D> du;
+    const auto bits = hn::BitCast(du, x.v);
+    const auto ebits = hn::Or(hn::ShiftRight<52>(bits), hn::Set(du, 0x4330000000000000ull));
+    e = Pack(hn::Sub(hn::BitCast(D(), ebits), hn::Set(D(), 4503599627371518.0)));
+    const auto mbits = hn::Or(hn::And(bits, hn::Set(du, 0x000FFFFFFFFFFFFFull)), hn::Set(du, 0x3FE0000000000000ull));
+    return Pack(hn::BitCast(D(), mbits));
+}
+inline Pack exp2_integer(Pack q) {
+    const hn::RebindToUnsigned<D> du;
+    const auto t = hn::Add(q.v, hn::Set(D(), 4503599627371519.0));
+    return Pack(hn::BitCast(D(), hn::ShiftLeft<52>(hn::BitCast(du, t))));
 }
 
 template <class F, class... V, std::size_t... I>
@@ -223,9 +222,10 @@ struct Layout {
 
 // The fast validation pass (batch.hpp's contact_inputs_valid and effect_input_rules, the composite's state_valid)
 // over all contacts, a vector at a time: true if every contact is valid. The view's shape was checked by
-// batch_update.
+// batch_update. Out of line (as run_lanes), one call per batch, so that a profile splits the validation's time from
+// the update's (bench/README.md, "Validation's share").
 template <class Law, std::int32_t Effects>
-[[gnu::flatten]] bool valid_lanes(const typename Law::Parameters& p, double max_overlap_ratio, const BatchView& b) {
+[[gnu::flatten, gnu::noinline]] bool valid_lanes(const typename Law::Parameters& p, double max_overlap_ratio, const BatchView& b) {
     using L = Layout<Law, Effects>;
     const D d;
     const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(d));
@@ -263,7 +263,7 @@ template <class Law, std::int32_t Effects>
 // The batch loop, a vector of contacts per step, after valid_lanes: the same loads, the lane-generic updates, the
 // same stores as the scalar run_batch.
 template <class Law, std::int32_t Effects>
-[[gnu::flatten]] void run_lanes(const typename Law::Parameters& p, const EffectParameters& e, const BatchView& b) {
+[[gnu::flatten, gnu::noinline]] void run_lanes(const typename Law::Parameters& p, const EffectParameters& e, const BatchView& b) {
     using L = Layout<Law, Effects>;
     const std::int64_t lanes = static_cast<std::int64_t>(hn::Lanes(D()));
     std::array<Pack, Law::state_size> s;

@@ -25,3 +25,9 @@ add_executable(epc_adhesion_cbrt_tests test_adhesion_cbrt.cpp)
 target_link_libraries(epc_adhesion_cbrt_tests PRIVATE epcontact_core GTest::gtest_main)
 target_compile_options(epc_adhesion_cbrt_tests PRIVATE -Wall -Wextra ${EPC_KERNEL_OPTIONS})
 gtest_discover_tests(epc_adhesion_cbrt_tests PROPERTIES LABELS "core;effects" DISCOVERY_TIMEOUT 60)
+
+# The lane-generic exp, expm1, log and pow (kernels/lane_math.hpp) against long double (C++: not in the C ABI).
+add_executable(epc_lane_math_tests test_lane_math.cpp)
+target_link_libraries(epc_lane_math_tests PRIVATE epcontact_core GTest::gtest_main)
+target_compile_options(epc_lane_math_tests PRIVATE -Wall -Wextra ${EPC_KERNEL_OPTIONS})
+gtest_discover_tests(epc_lane_math_tests PROPERTIES LABELS "core;vector" DISCOVERY_TIMEOUT 60)

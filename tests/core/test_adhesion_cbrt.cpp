@@ -13,7 +13,7 @@
 namespace {
 
 ::testing::AssertionResult same_bits_as_libm(double x) {
-    const double libm = std::cbrt(x), ours = epcontact::positive_cbrt(x);
+    const double libm = std::cbrt(x), ours = epcontact::cube_root(x);
     if (std::memcmp(&libm, &ours, sizeof libm) == 0) return ::testing::AssertionSuccess();
     return ::testing::AssertionFailure() << std::hexfloat << "x = " << x << ": libm " << libm << ", ours " << ours;
 }

@@ -54,68 +54,21 @@
 
 #include "epcontact/core/effects/effects.hpp"
 #include "epcontact/core/error.hpp"
+#include "epcontact/core/kernels/lane_math.hpp"
 #include "epcontact/core/kernels/lanes.hpp"
 #include "epcontact/core/laws/hertz.hpp"
 #include "epcontact/core/response.hpp"
 
 namespace epcontact {
 
-// glibc's cbrt (sysdeps/ieee754/dbl-64/s_cbrt.c): the polynomial first guess of ∛m for the mantissa m in [0.5, 1),
-// in its evaluation order, and ∛2, ∛4 for the exponent's remainder; one place for the scalar cube root below and the
-// vector one (core/src/vector_batch.cpp). Lane-generic (kernels/lanes.hpp).
-template <class T>
-inline T cbrt_seed(T m) {
-    return 0.354895765043919860 +
-           ((1.50819193781584896 +
-             ((-2.11499494167371287 +
-               ((2.44693122563534430 + ((-1.83469277483613086 + (0.784932344976639262 - 0.145263899385486377 * m) * m) * m)) *
-                m)) *
-              m)) *
-            m);
-}
-inline constexpr double cbrt_2 = 1.2599210498948731648, cbrt_square_2 = 1.5874010519681994748;
-
-// The cube root of a finite x > 0 with the bits of glibc's cbrt: its algorithm (sysdeps/ieee754/dbl-64/s_cbrt.c:
-// frexp, the same polynomial and Halley step in the same order, ldexp), with frexp and ldexp done on the exponent
-// bits. Inlined because libm's cbrt, with its frexp, ldexp and scalbn calls, was half of an elastic JKR step's
-// instructions (callgrind); its bits are libm's (tests/core/test_adhesion_cbrt.cpp), so a stored adhesive contact
-// continues exactly as before. Every argument here is positive and finite: radii, Γ and E* are bounded
-// (docs/bad_input.md), and 1/16 + √(…) ≥ 1/16.
-inline double positive_cbrt(double x) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &x, sizeof bits);
-    int xe = 0;
-    if ((bits >> 52) == 0) {
-        const double scaled = x * 18014398509481984.0;
-        std::memcpy(&bits, &scaled, sizeof bits);
-        xe = -54;
-    }
-    xe += static_cast<int>(bits >> 52) - 1022;
-    bits = (bits & 0x000fffffffffffffULL) | (1022ULL << 52);
-    double xm;
-    std::memcpy(&xm, &bits, sizeof xm);
-    const double u = cbrt_seed(xm);
-    const double t2 = u * u * u;
-    constexpr double factor[5] = {1.0 / cbrt_square_2, 1.0 / cbrt_2, 1.0, cbrt_2, cbrt_square_2};
-    const double ym = u * (t2 + 2.0 * xm) / (2.0 * t2 + xm) * factor[2 + xe % 3];
-    std::memcpy(&bits, &ym, sizeof bits);
-    bits += static_cast<std::uint64_t>(static_cast<std::int64_t>(xe / 3)) << 52;
-    double r;
-    std::memcpy(&r, &bits, sizeof r);
-    return r;
-}
-
 // The adhesion update is lane-generic (kernels/lanes.hpp): written once over T, run with T = double by the handle
 // and the scalar batch kernel, and with T = a SIMD vector by the vector batch kernel (core/src/vector_batch.cpp),
-// which gives the same bits: its only operations beyond + − × ÷ and √ are the cube root, whose vector form
-// computes glibc's algorithm step for step (positive_cbrt there), and libm's expm1/log1p, called lane by lane
-// (where_each). Branches are masks; any(mask) lets one contact skip the branches it is not on.
+// which gives the same bits: its only operations beyond + − × ÷ and √ are the cube root (kernels/lane_math.hpp's
+// cube_root: glibc's algorithm step for step on every lane, libm's bits), and libm's expm1/log1p, called lane by
+// lane (where_each). Branches are masks; any(mask) lets one contact skip the branches it is not on, some(mask) ends
+// a loop when every lane is done.
 
 // larger_of and smaller_of (kernels/lanes.hpp) are the lane-generic larger and smaller.
-
-// Whether some lane of the mask holds, for a loop that ends when every lane is done (a vector's any() is always
-// true, kernels/lanes.hpp): the vector kernel's Pack has its own overload.
-inline bool some_lane(bool mask) { return mask; }
 
 // One JKR contact of curvature radius R at overlap δ (measured from where its elastic curve starts).
 template <class T>
@@ -135,7 +88,7 @@ inline double jkr_separation_overlap_scaled() { return -0.75 * std::cbrt(0.25); 
 template <class T>
 T jkr_overlap_scale(double effective_modulus, double work_of_adhesion, T radius) {
     const double r = 2.0 * M_PI * work_of_adhesion / effective_modulus;
-    return positive_cbrt(r * r * radius);
+    return cube_root(r * r * radius);
 }
 
 // The JKR contact at overlap δ; `attached` says whether it already existed (then it persists down to δ_f, else it
@@ -152,7 +105,7 @@ JkrPoint<T> jkr_point(double effective_modulus, double work_of_adhesion, T radiu
     if (any(!huge)) {
         // m³ + y m − 1/8 = 0: one real root for y ≥ y_f (its discriminant 1/256 + y³/27 ≥ 0 there).
         const T disc = root(larger_of(T(0.0), 1.0 / 256.0 + y * y * y / 27.0));
-        const T u = positive_cbrt(1.0 / 16.0 + disc), v = -y / (3.0 * u);
+        const T u = cube_root(1.0 / 16.0 + disc), v = -y / (3.0 * u);
         // For y ≥ 0 u + v cancels (both ≈ √(y/3)); m (u² − uv + v²) = u³ + v³ = 1/8 does not.
         const T m = choose(y >= 0.0, 0.125 / (u * u - u * v + v * v), u + v);
         t = choose(huge, t, 0.5 * (root(2.0 * m) + root(larger_of(T(0.0), root(2.0 / m) - 2.0 * m))));
@@ -195,7 +148,7 @@ T jkr_correction_energy(double work_of_adhesion, T radius, const JkrPoint<T>& p,
         for (int k = 2; k < 40; ++k) {
             const T add = term * power;
             if (k > 2) going = going & !(absolute(add) < 0x1p-55 * absolute(sum));
-            if (!some_lane(going)) break;
+            if (!some(going)) break;
             sum = choose(going, sum - add, sum);
             term = term * ((2.5 - k) / (k + 1.0));
             power = power * -eps;

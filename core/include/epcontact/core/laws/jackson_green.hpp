@@ -48,6 +48,7 @@
 #include <cmath>
 
 #include "epcontact/core/error.hpp"
+#include "epcontact/core/kernels/lane_math.hpp"
 #include "epcontact/core/kernels/lanes.hpp"
 #include "epcontact/core/laws/common/etsion_unloading.hpp"
 #include "epcontact/core/laws/common/fit_junction.hpp"
@@ -76,6 +77,7 @@ struct JacksonGreen : MaxOverlapHistory {
 
     static constexpr double hertz_limit = 1.9;      // δ/δ_c below which the published fit is Hertz
     static constexpr double residual_cap = 1000.0; // δ_m/δ_c beyond which JCG's δ_res/δ_m is held
+    static constexpr double log_hertz_limit = 0.64185388617239477599; // ln 1.9
 
     struct Parameters {
         using law = JacksonGreen;
@@ -88,27 +90,44 @@ struct JacksonGreen : MaxOverlapHistory {
         int unloading = jackson_chusoipin_green;
     };
 
-    static FitValue hertz_fit(double x) { return FitValue{x * std::sqrt(x), 1.5 * std::sqrt(x)}; }
-
-    // The published fit P/P_c(x) for x > 0, and its derivative.
-    static FitValue published_fit(const Parameters& p, double x) {
-        const double x512 = std::pow(x, 5.0 / 12.0);
-        const double t1 = std::exp(-0.25 * x512) * x * std::sqrt(x);
-        const double dt1 = t1 * (1.5 - 0.25 * (5.0 / 12.0) * x512) / x;
-        // a/R = √(R* δ)(x/1.9)^{B/2} / (λ R*) = √(x δ_c/R*) (x/1.9)^{B/2} / λ
-        const double u = std::sqrt(x * p.yield_ratio) * std::pow(x / hertz_limit, 0.5 * p.exponent_b) / p.radius_scale;
-        const double du = u * 0.5 * (1.0 + p.exponent_b) / x;
-        const double e2 = std::exp(-0.82 * std::pow(u, -0.7));
-        const double hardness = 2.84 * (1.0 - e2); // H_G/σ_y
-        const double dhardness = -2.84 * e2 * (0.82 * 0.7) * std::pow(u, -1.7) * du;
-        const double x59 = std::pow(x, 5.0 / 9.0);
-        const double g = -std::expm1(-x59 / 25.0);
-        const double dg = std::exp(-x59 / 25.0) * (5.0 / 9.0) * x59 / (25.0 * x);
-        const double k = 4.0 / p.pressure_factor;
-        const double t2 = k * hardness * g * x;
-        const double dt2 = k * (dhardness * g * x + hardness * dg * x + hardness * g);
-        return FitValue{t1 + t2, dt1 + dt2};
+    template <class T>
+    static BasicFitValue<T> hertz_fit(T x) {
+        const T r = root(x);
+        return {x * r, 1.5 * r};
     }
+
+    // The published fit P/P_c(x) for x > 0 and its derivative, with the contact-radius factor (x/1.9)^{B/2}.
+    // Lane-generic; every power of x is e^{p ln x} from one ln x (kernels/lane_math.hpp: the same bits on every
+    // path), and u^{−1.7} = u^{−0.7}/u.
+    template <class T>
+    struct Fit {
+        BasicFitValue<T> f;
+        T radius_factor;
+    };
+    template <class T>
+    static Fit<T> published_fit_lanes(const Parameters& p, T x) {
+        const T log_x = logarithm(x);
+        const T x512 = power_from_log(log_x, 5.0 / 12.0);
+        const T t1 = exponential(-0.25 * x512) * x * root(x);
+        const T dt1 = t1 * (1.5 - 0.25 * (5.0 / 12.0) * x512) / x;
+        // a/R = √(R* δ)(x/1.9)^{B/2} / (λ R*) = √(x δ_c/R*) (x/1.9)^{B/2} / λ
+        const T radius_factor = power_from_log(log_x - log_hertz_limit, 0.5 * p.exponent_b);
+        const T u = root(x * p.yield_ratio) * radius_factor / p.radius_scale;
+        const T du = u * 0.5 * (1.0 + p.exponent_b) / x;
+        const T u07 = power(u, -0.7);
+        const T e2 = exponential(-0.82 * u07);
+        const T hardness = 2.84 * (1.0 - e2); // H_G/σ_y
+        const T dhardness = -2.84 * e2 * (0.82 * 0.7) * (u07 / u) * du;
+        const T x59 = power_from_log(log_x, 5.0 / 9.0);
+        const T m = exponential_minus_one(-x59 / 25.0);
+        const T g = -m;
+        const T dg = (1.0 + m) * (5.0 / 9.0) * x59 / (25.0 * x);
+        const double k = 4.0 / p.pressure_factor;
+        const T t2 = k * hardness * g * x;
+        const T dt2 = k * (dhardness * g * x + hardness * dg * x + hardness * g);
+        return {{t1 + t2, dt1 + dt2}, radius_factor};
+    }
+    static FitValue published_fit(const Parameters& p, double x) { return published_fit_lanes(p, x).f; }
 
     static Parameters make(const LawSetup& setup) {
         Parameters p;
@@ -127,14 +146,13 @@ struct JacksonGreen : MaxOverlapHistory {
         p.exponent_b = 0.14 * std::exp(23.0 * yield_strain);
         p.radius_scale = body.plane_strain_modulus / p.pair.effective_modulus;
         p.unloading = static_cast<int>(read_parameter<JacksonGreen>(setup, 0));
-        p.junction = join_fits(hertz_limit, hertz_fit, [&](double x) { return published_fit(p, x); },
+        p.junction = join_fits(hertz_limit, hertz_fit<double>, [&](double x) { return published_fit(p, x); },
                                "jackson_green: Hertz and the fit at 1.9 delta_c");
         return p;
     }
 
     // The virgin loading curve at δ > 0, lane-generic (kernels/lanes.hpp): Hertz, and past δ_c the joined fit and
-    // the contact-radius fit, which take libm's pow, exp and log: evaluated lane by lane (where_each), only for the
-    // contacts in `active` past δ_c, so one contact and a vector of contacts get the same bits.
+    // the contact-radius fit, only for the contacts in `active` past δ_c.
     template <class T>
     using Loading = VirginLoading<T>;
     template <class T>
@@ -145,28 +163,32 @@ struct JacksonGreen : MaxOverlapHistory {
         const mask_t<T> fitted = active & r.plastic;
         if (!any(fitted)) return r;
         const T critical_force = hertz_constant(p.pair.effective_modulus, radius) * critical * root(critical);
-        T x = overlap / critical, value = x, slope = x, radius_factor(1.0);
-        where_each(
-            fitted,
-            [&p](double& at, double& v, double& dv, double& factor) {
-                const FitValue f =
-                    evaluate_junction(p.junction, at, hertz_fit, [&](double y) { return published_fit(p, y); });
-                v = f.value;
-                dv = f.slope;
-                factor = at > hertz_limit ? std::pow(at / hertz_limit, 0.5 * p.exponent_b) : 1.0;
-            },
-            x, value, slope, radius_factor);
-        r.force = choose(r.plastic, critical_force * value, r.force);
-        r.stiffness = choose(r.plastic, critical_force / critical * slope, r.stiffness);
+        // Lanes not fitted compute at x = 2 (a valid argument; their values are not selected).
+        const T x = choose(fitted, overlap / critical, T(2.0));
+        BasicFitValue<T> left, right;
+        T radius_factor(1.0);
+        if (any(needs_left(p.junction, x))) left = hertz_fit(x);
+        if (any(fitted & needs_right(p.junction, x))) {
+            const Fit<T> fit = published_fit_lanes(p, x);
+            right = fit.f;
+            radius_factor = fit.radius_factor;
+        } else if (any(x > hertz_limit)) {  // Hertz's force past 1.9 δ_c (an upward jump), the fit's radius
+            radius_factor = power_from_log(logarithm(x) - log_hertz_limit, 0.5 * p.exponent_b);
+        }
+        radius_factor = choose(x > hertz_limit, radius_factor, T(1.0));
+        const BasicFitValue<T> f = joined_fit(p.junction, x, left, right);
+        r.force = choose(r.plastic, critical_force * f.value, r.force);
+        r.stiffness = choose(r.plastic, critical_force / critical * f.slope, r.stiffness);
         r.contact_radius = choose(r.plastic, h.contact_radius * radius_factor, r.contact_radius);
         return r;
     }
 
-    // Residual overlap ratio δ_res/δ_m and exponent n of the unloading curve from x_m = δ_m/δ_c > 1.
-    static EtsionUnloading unloading_shape(const Parameters& p, double x) {
+    // Residual overlap ratio δ_res/δ_m and exponent n of the unloading curve from x_m = δ_m/δ_c > 1 (lane-generic).
+    template <class T>
+    static BasicEtsionUnloading<T> unloading_shape(const Parameters& p, T x) {
         if (p.unloading == etsion_kligerman_kadin) return etsion_unloading(x);
-        const double capped = std::min(x, residual_cap);
-        return EtsionUnloading{1.02 * (1.0 - std::pow((capped + 5.9) / 6.9, -0.54)), 1.5};
+        const T capped = choose(x < residual_cap, x, T(residual_cap));
+        return {1.02 * (1.0 - power((capped + 5.9) / 6.9, -0.54)), T(1.5)};
     }
 
     // Every branch is evaluated and selected by masks (lane-generic, kernels/lanes.hpp: the handle, the scalar and
@@ -185,22 +207,15 @@ struct JacksonGreen : MaxOverlapHistory {
         const M yielded = !(xmax <= 1.0);
         const M unloading = touching & (!loading_now) & yielded;
         const M on_virgin = loading_now | (touching & (!yielded));
-        Loading<T> virgin{zero, zero, zero, M(loading_now)};
-        if (any(on_virgin)) virgin = loading(p, radius, overlap, on_virgin);
+        // A contact needs the virgin curve either at δ (on it) or at δ_m (unloading), never both: one evaluation.
+        const Loading<T> virgin = loading(p, radius, choose(unloading, dmax, overlap), on_virgin | unloading);
         LaneResponse<T> unloaded = r;
         if (any(unloading)) {
-            const Loading<T> at_max = loading(p, radius, dmax, unloading);
-            T ratio = xmax, exponent(1.5);
-            where_each(
-                unloading,
-                [&p](double& x, double& n) {
-                    const EtsionUnloading shape = unloading_shape(p, x);
-                    x = shape.residual_ratio;
-                    n = shape.exponent;
-                },
-                ratio, exponent);
-            unloaded = unloading_lanes(
-                BasicUnloadingCurve<T>{dmax, at_max.force, at_max.contact_radius, ratio * dmax, exponent}, overlap);
+            // Lanes not unloading compute at x_m = 2 (a valid argument; their values are not selected).
+            const BasicEtsionUnloading<T> shape = unloading_shape(p, choose(unloading, xmax, T(2.0)));
+            unloaded = unloading_lanes(BasicUnloadingCurve<T>{dmax, virgin.force, virgin.contact_radius,
+                                                              shape.residual_ratio * dmax, shape.exponent},
+                                       overlap);
         }
         s[max_overlap] = choose(loading_now, overlap, dmax);
         select_virgin_or_unloading(r, on_virgin, unloading, virgin, unloaded);

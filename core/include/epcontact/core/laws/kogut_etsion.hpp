@@ -28,6 +28,7 @@
 #include <cmath>
 
 #include "epcontact/core/error.hpp"
+#include "epcontact/core/kernels/lane_math.hpp"
 #include "epcontact/core/kernels/lanes.hpp"
 #include "epcontact/core/laws/common/etsion_unloading.hpp"
 #include "epcontact/core/laws/common/fit_junction.hpp"
@@ -64,9 +65,15 @@ struct KogutEtsion : MaxOverlapHistory {
         int unloading = etsion_kligerman_kadin;
     };
 
-    static FitValue hertz_fit(double x) { return FitValue{x * std::sqrt(x), 1.5 * std::sqrt(x)}; }
-    static FitValue low_fit(double x) { return power_fit(1.03, 1.425, x); }  // 1 ≤ x ≤ 6
-    static FitValue high_fit(double x) { return power_fit(1.40, 1.263, x); } // 6 ≤ x ≤ 110
+    template <class T>
+    static BasicFitValue<T> hertz_fit(T x) {
+        const T r = root(x);
+        return {x * r, 1.5 * r};
+    }
+    static constexpr double low_coefficient = 1.03, low_exponent = 1.425;   // 1 ≤ x ≤ 6
+    static constexpr double high_coefficient = 1.40, high_exponent = 1.263; // 6 ≤ x ≤ 110
+    static FitValue low_fit(double x) { return power_fit(low_coefficient, low_exponent, x); }
+    static FitValue high_fit(double x) { return power_fit(high_coefficient, high_exponent, x); }
 
     static Parameters make(const LawSetup& setup) {
         Parameters p;
@@ -77,7 +84,7 @@ struct KogutEtsion : MaxOverlapHistory {
         p.unloading = static_cast<int>(read_parameter<KogutEtsion>(setup, 0));
         const double slope = p.plastic_slope;
         auto plastic_fit = [slope](double x) { return FitValue{slope * x, slope}; };
-        p.junctions[0] = join_fits(1.0, hertz_fit, low_fit, "kogut_etsion at x = 1");
+        p.junctions[0] = join_fits(1.0, hertz_fit<double>, low_fit, "kogut_etsion at x = 1");
         p.junctions[1] = join_fits(6.0, low_fit, high_fit, "kogut_etsion at x = 6");
         p.junctions[2] = join_fits(110.0, high_fit, plastic_fit, "kogut_etsion at x = 110");
         if (!(p.junctions[0].end <= p.junctions[1].published && p.junctions[1].end <= p.junctions[2].published))
@@ -85,17 +92,36 @@ struct KogutEtsion : MaxOverlapHistory {
         return p;
     }
 
-    // The joined fit F/F_c at x > 0.
-    static FitValue loading_fit(const Parameters& p, double x) {
-        if (x < p.junctions[0].end) return evaluate_junction(p.junctions[0], x, hertz_fit, low_fit);
-        if (x < p.junctions[1].end) return evaluate_junction(p.junctions[1], x, low_fit, high_fit);
-        const double slope = p.plastic_slope;
-        return evaluate_junction(p.junctions[2], x, high_fit, [slope](double y) { return FitValue{slope * y, slope}; });
+    // The joined fit F/F_c at x > 0, lane-generic: Hertz, the two power laws (from one ln x, kernels/lane_math.hpp:
+    // the same bits on every path) and the fully plastic line, joined at x = 1, 6 and 110; a piece is computed only
+    // if some lane needs it.
+    template <class T>
+    static BasicFitValue<T> loading_fit(const Parameters& p, T x) {
+        using M = mask_t<T>;
+        const FitJunction& j0 = p.junctions[0];
+        const FitJunction& j1 = p.junctions[1];
+        const FitJunction& j2 = p.junctions[2];
+        const M first = x < j0.end, second = (!first) & (x < j1.end), third = !(first | second);
+        const M hertz = first & needs_left(j0, x);
+        const M low = (first & needs_right(j0, x)) | (second & needs_left(j1, x));
+        const M high = (second & needs_right(j1, x)) | (third & needs_left(j2, x));
+        BasicFitValue<T> fh, fl, fg, fp;
+        if (any(hertz)) fh = hertz_fit(x);
+        if (any(low | high)) {
+            const T log_x = logarithm(x);
+            if (any(low)) fl = power_fit_from_log(low_coefficient, low_exponent, x, log_x);
+            if (any(high)) fg = power_fit_from_log(high_coefficient, high_exponent, x, log_x);
+        }
+        if (any(third)) fp = BasicFitValue<T>{p.plastic_slope * x, T(p.plastic_slope)};
+        BasicFitValue<T> r;
+        if (any(first)) r = joined_fit(j0, x, fh, fl);
+        if (any(second)) r = choose(second, joined_fit(j1, x, fl, fg), r);
+        if (any(third)) r = choose(third, joined_fit(j2, x, fg, fp), r);
+        return r;
     }
 
-    // The virgin loading curve at δ > 0, lane-generic (kernels/lanes.hpp): Hertz, and past ω_c the joined fits,
-    // which take libm's pow (and, in a blend window, log and exp): evaluated lane by lane (where_each), only for the
-    // contacts in `active` past ω_c, so one contact and a vector of contacts get the same bits.
+    // The virgin loading curve at δ > 0, lane-generic (kernels/lanes.hpp): Hertz, and past ω_c the joined fits, only
+    // for the contacts in `active` past ω_c.
     template <class T>
     using Loading = VirginLoading<T>;
     template <class T>
@@ -106,17 +132,10 @@ struct KogutEtsion : MaxOverlapHistory {
         const mask_t<T> fitted = active & r.plastic;
         if (!any(fitted)) return r;
         const T critical_force = hertz_constant(p.pair.effective_modulus, radius) * critical * root(critical);
-        T x = overlap / critical, value = x, slope = x;
-        where_each(
-            fitted,
-            [&p](double& at, double& v, double& dv) {
-                const FitValue f = loading_fit(p, at);
-                v = f.value;
-                dv = f.slope;
-            },
-            x, value, slope);
-        r.force = choose(r.plastic, critical_force * value, r.force);
-        r.stiffness = choose(r.plastic, critical_force / critical * slope, r.stiffness);
+        // Lanes not fitted compute at x = 2 (a valid argument; their values are not selected).
+        const BasicFitValue<T> f = loading_fit(p, choose(fitted, overlap / critical, T(2.0)));
+        r.force = choose(r.plastic, critical_force * f.value, r.force);
+        r.stiffness = choose(r.plastic, critical_force / critical * f.slope, r.stiffness);
         return r;
     }
 
@@ -141,23 +160,17 @@ struct KogutEtsion : MaxOverlapHistory {
         }
         const M unloading = below & yielded;
         const M on_virgin = loading_now | (below & (!yielded));
-        Loading<T> virgin{zero, zero, zero, M(loading_now)};
-        if (any(on_virgin)) virgin = loading(p, radius, overlap, on_virgin);
+        // A contact needs the virgin curve either at δ (on it) or at δ_m (unloading), never both: one evaluation.
+        const Loading<T> at_max = loading(p, radius, choose(unloading, dmax, overlap), on_virgin | unloading);
+        const Loading<T>& virgin = at_max;
         LaneResponse<T> unloaded = r;
         if (any(unloading)) {
-            const Loading<T> at_max = loading(p, radius, dmax, unloading);
             T residual = zero, exponent(1.5);
             if (p.unloading == etsion_kligerman_kadin) {
-                T ratio = xmax;
-                where_each(
-                    unloading,
-                    [](double& x, double& n) {
-                        const EtsionUnloading shape = etsion_unloading(x);
-                        x = shape.residual_ratio;
-                        n = shape.exponent;
-                    },
-                    ratio, exponent);
-                residual = ratio * dmax;
+                // Lanes not unloading compute at x_m = 2 (a valid argument; their values are not selected).
+                const BasicEtsionUnloading<T> shape = etsion_unloading(choose(unloading, xmax, T(2.0)));
+                residual = shape.residual_ratio * dmax;
+                exponent = shape.exponent;
             } else {
                 const T hertz_force = hertz_constant(p.pair.effective_modulus, radius) * dmax * root(dmax);
                 residual = dmax * (1.0 - at_max.force / hertz_force);

@@ -67,8 +67,8 @@ struct Thornton {
     // Every branch is evaluated and selected by masks (lane-generic, kernels/lanes.hpp: the handle, the scalar and
     // the vector batch kernel all run this code), except that a branch no lane is on is skipped (any(mask)): one
     // contact per call then pays only for its own branch, and a vector of contacts that are all apart pays nothing.
-    // Below a yielded maximum the elastic recovery (F_max/k_un)^{2/3} takes libm's cbrt, lane by lane, only for the
-    // contacts that are there.
+    // Below a yielded maximum the elastic recovery (F_max/k_un)^{2/3} takes a cube root with libm's bits on every
+    // lane (kernels/lane_math.hpp), computed when some contact is there.
     template <class T>
     static LaneResponse<T> update_lanes(const Parameters& p, T radius, T overlap,
                                                         std::array<T, state_size>& s) {
@@ -103,8 +103,9 @@ struct Thornton {
         if (any(unloading)) {
             // Divide first: R* · F_Hertz would underflow for tiny radii before the division brings it back.
             const T unloading_radius = radius * (hertz_terms(modulus, radius, dmax).force / fmax);
-            T elastic_recovery = fmax / hertz_constant(modulus, unloading_radius);
-            where_each(unloading, [](double& v) { v = std::cbrt(v); }, elastic_recovery);
+            // (F_m/K)^{1/3} with libm's bits on every path (kernels/lane_math.hpp's cube_root); lanes not unloading
+            // take 1 (a valid argument; their values are not selected).
+            const T elastic_recovery = cube_root(choose(unloading, fmax / hertz_constant(modulus, unloading_radius), T(1.0)));
             const T residual_overlap = dmax - elastic_recovery * elastic_recovery;
             unloaded = hertz_terms(modulus, unloading_radius, overlap - residual_overlap);
             on_unloading = unloading & (!(overlap <= residual_overlap));

@@ -12,24 +12,29 @@
 //     finite at the opening point (the formula's n would fall below 1 past δ_max/δ_c ≈ 2·10^5).
 #pragma once
 
-#include <algorithm>
-#include <cmath>
-
+#include "epcontact/core/kernels/lane_math.hpp"
+#include "epcontact/core/kernels/lanes.hpp"
 #include "epcontact/core/laws/common/unloading_curve.hpp"
 
 namespace epcontact {
 
-struct EtsionUnloading {
-    double residual_ratio = 0.0; // δ_res/δ_max
-    double exponent = 1.5;       // n
+// Over a lane type T (kernels/lanes.hpp).
+template <class T>
+struct BasicEtsionUnloading {
+    T residual_ratio = 0.0; // δ_res/δ_max
+    T exponent = 1.5;       // n
 };
+using EtsionUnloading = BasicEtsionUnloading<double>;
 
-// x = δ_max/δ_c > 1.
-inline EtsionUnloading etsion_unloading(double x) {
-    EtsionUnloading u;
-    u.residual_ratio = (1.0 - std::pow(x, -0.28)) * (1.0 - std::pow(x, -0.69));
-    const double published = 1.5 * std::pow(std::min(x, 110.0), -0.0331);
-    u.exponent = std::max(published, minimum_stable_exponent(u.residual_ratio));
+// x = δ_max/δ_c > 1. The powers of x share ln x (kernels/lane_math.hpp: the same bits on every path).
+template <class T>
+BasicEtsionUnloading<T> etsion_unloading(T x) {
+    BasicEtsionUnloading<T> u;
+    const T log_x = logarithm(x);
+    u.residual_ratio = (1.0 - power_from_log(log_x, -0.28)) * (1.0 - power_from_log(log_x, -0.69));
+    const T published = 1.5 * power_from_log(choose(x < 110.0, log_x, logarithm(T(110.0))), -0.0331);
+    const T stable = minimum_stable_exponent(u.residual_ratio);
+    u.exponent = choose(published < stable, stable, published);
     return u;
 }
 

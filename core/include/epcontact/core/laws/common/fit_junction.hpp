@@ -23,18 +23,32 @@
 #include <string>
 
 #include "epcontact/core/error.hpp"
+#include "epcontact/core/kernels/lane_math.hpp"
+#include "epcontact/core/kernels/lanes.hpp"
 
 namespace epcontact {
 
-struct FitValue {
-    double value = 0.0; // f
-    double slope = 0.0; // df/dx
+// Over a lane type T (kernels/lanes.hpp): one contact (FitValue) or a vector of contacts.
+template <class T>
+struct BasicFitValue {
+    T value = 0.0; // f
+    T slope = 0.0; // df/dx
 };
+using FitValue = BasicFitValue<double>;
 
-// f = c x^p, a power-law fit.
+template <class T>
+BasicFitValue<T> choose(mask_t<T> mask, const BasicFitValue<T>& a, const BasicFitValue<T>& b) {
+    return {choose(mask, a.value, b.value), choose(mask, a.slope, b.slope)};
+}
+
+// f = c x^p, a power-law fit, from ln x (kernels/lane_math.hpp; several fits of one x share it).
+template <class T>
+BasicFitValue<T> power_fit_from_log(double coefficient, double exponent, T x, T log_x) {
+    const T f = coefficient * power_from_log(log_x, exponent);
+    return {f, exponent * f / x};
+}
 inline FitValue power_fit(double coefficient, double exponent, double x) {
-    const double f = coefficient * std::pow(x, exponent);
-    return FitValue{f, exponent * f / x};
+    return power_fit_from_log(coefficient, exponent, x, logarithm(x));
 }
 
 struct FitJunction {
@@ -74,21 +88,43 @@ FitJunction join_fits(double published, Left a, Right b, const char* what) {
     return j;
 }
 
-// The joined curve at x (any x > 0: left of the junction it is a, right of it b).
+// Whether the joined curve at x takes the left piece a, the right piece b, or both (the blend window): a caller
+// computes a piece only for the lanes that need it (any), then joins the values with joined_fit.
+template <class T>
+mask_t<T> needs_left(const FitJunction& j, T x) {
+    return x < j.end;
+}
+template <class T>
+mask_t<T> needs_right(const FitJunction& j, T x) {
+    return j.blend_width == 0.0 ? !(x < j.end) : x > j.published;
+}
+
+// The joined curve at x > 0 from the two pieces' values there (lane-generic; a piece a lane does not need may hold
+// anything). Left of the junction it is a, right of it b, and in a blend window the blend of their logarithms,
+// computed only when some lane is in it. The logs and the exp are kernels/lane_math.hpp's (the same bits on every
+// path).
+template <class T>
+BasicFitValue<T> joined_fit(const FitJunction& j, T x, const BasicFitValue<T>& fa, const BasicFitValue<T>& fb) {
+    if (j.blend_width == 0.0) return choose(x < j.end, fa, fb);
+    BasicFitValue<T> r = choose(x <= j.published, fa, fb);
+    const mask_t<T> window = (x > j.published) & (x < j.end);
+    if (!some(window)) return r;
+    const T t = logarithm(x / j.published) / j.blend_width;
+    const T s = t * t * (3.0 - 2.0 * t);
+    const T ds_dx = 6.0 * t * (1.0 - t) / (x * j.blend_width);
+    const T log_a = logarithm(fa.value), log_b = logarithm(fb.value);
+    const T log_ratio = log_b - log_a;
+    BasicFitValue<T> blend;
+    blend.value = exponential((1.0 - s) * log_a + s * log_b);
+    blend.slope = blend.value * ((1.0 - s) * fa.slope / fa.value + s * fb.slope / fb.value + ds_dx * log_ratio);
+    return choose(window, blend, r);
+}
+
+// The same for one x with the pieces as functions (law creation and tests).
 template <class Left, class Right>
 FitValue evaluate_junction(const FitJunction& j, double x, Left a, Right b) {
-    if (j.blend_width == 0.0) return x < j.end ? a(x) : b(x);
-    if (x <= j.published) return a(x);
-    if (x >= j.end) return b(x);
-    const double t = std::log(x / j.published) / j.blend_width;
-    const double s = t * t * (3.0 - 2.0 * t);
-    const double ds_dx = 6.0 * t * (1.0 - t) / (x * j.blend_width);
-    const FitValue fa = a(x), fb = b(x);
-    const double log_ratio = std::log(fb.value / fa.value);
-    FitValue r;
-    r.value = std::exp((1.0 - s) * std::log(fa.value) + s * std::log(fb.value));
-    r.slope = r.value * ((1.0 - s) * fa.slope / fa.value + s * fb.slope / fb.value + ds_dx * log_ratio);
-    return r;
+    const FitValue fa = needs_left(j, x) ? a(x) : FitValue{}, fb = needs_right(j, x) ? b(x) : FitValue{};
+    return joined_fit(j, x, fa, fb);
 }
 
 }  // namespace epcontact

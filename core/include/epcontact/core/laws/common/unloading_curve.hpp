@@ -19,6 +19,7 @@
 
 #include <cmath>
 
+#include "epcontact/core/kernels/lane_math.hpp"
 #include "epcontact/core/kernels/lanes.hpp"
 #include "epcontact/core/response.hpp"
 
@@ -37,11 +38,14 @@ struct BasicUnloadingCurve {
 using UnloadingCurve = BasicUnloadingCurve<double>;
 
 // The smallest exponent for which the unloading curve stays below a loading curve with F/δ^{3/2} non-increasing.
-inline double minimum_stable_exponent(double residual_ratio) { return 1.5 * (1.0 - residual_ratio); }
+template <class T>
+T minimum_stable_exponent(T residual_ratio) {
+    return 1.5 * (1.0 - residual_ratio);
+}
 
 // The response at overlap δ < δ_m (callers handle δ ≥ δ_m on the loading curve). Separated at and below δ_r.
-// Lane-generic: n = 3/2 and n = 1 take a square root and products; any other n takes libm's pow, lane by lane
-// (where_each), only for the contacts on such a curve, so one contact and a vector of contacts get the same bits.
+// Lane-generic: n = 3/2 and n = 1 take a square root and products; any other n takes s^n = e^{n ln s}
+// (kernels/lane_math.hpp: the same bits on every path), computed only when some contact is on such a curve.
 template <class T>
 LaneResponse<T> unloading_lanes(const BasicUnloadingCurve<T>& c, T overlap) {
     using M = mask_t<T>;
@@ -56,11 +60,7 @@ LaneResponse<T> unloading_lanes(const BasicUnloadingCurve<T>& c, T overlap) {
     const T scaled = c.max_force * s;
     T force = choose(three_halves, scaled * root_s, scaled);
     const M general = on_curve & (!(three_halves | linear));
-    if (any(general)) {
-        T power = s, exponent = c.exponent;
-        where_each(general, [](double& v, double& n) { v = std::pow(v, n); }, power, exponent);
-        force = choose(general, c.max_force * power, force);
-    }
+    if (some(general)) force = choose(general, c.max_force * power(s, c.exponent), force);
     r.force = choose(on_curve, force, zero);
     r.stiffness = choose(on_curve, c.exponent * force / above_residual, zero);
     r.contact_radius = choose(on_curve, c.max_contact_radius * root_s, zero);
