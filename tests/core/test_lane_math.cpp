@@ -1,6 +1,7 @@
-// kernels/lane_math.hpp's exp, expm1, log and pow (the one-contact half, T = double) against glibc's and long
-// double's, over the arguments the laws give them. The vector half gives the same bits; the stress tests check that
-// through the laws on every instruction set (tests/stress/test_vector_batch.cpp).
+// kernels/lane_math.hpp's exp, expm1, log and pow — the polynomials the vector batch kernel runs, called here on
+// double (the same operations in the same order, so the same bits as on every vector lane) — against long double's,
+// over the arguments the laws give them; and the dispatch: one contact (lane_exp, … with T = double) takes glibc's.
+// Through the laws, tests/stress/test_vector_batch.cpp measures what these differences make of the forces.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -90,4 +91,24 @@ TEST(LaneMath, PowerOverTheLawsRanges) {
         // Within 1e-14 relative on every one of these ranges.
         EXPECT_LE(worst, 1e-14) << "y = " << c.y;
     }
+}
+
+TEST(LaneMath, OneContactTakesGlibc) {
+    // The handle and the scalar batch keep glibc's bits (stored states continue exactly, tests/checkpoint): for
+    // T = double the dispatch must not reach the polynomials, which differ from glibc's results on some of these.
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-30.0, 30.0), y(-2.0, 2.0);
+    int differs = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const double a = u(rng), x = std::exp(a), e = y(rng);
+        EXPECT_EQ(lane_exp(a), std::exp(a));
+        EXPECT_EQ(lane_expm1(a / 30.0), std::expm1(a / 30.0));
+        EXPECT_EQ(lane_log(x), std::log(x));
+        EXPECT_EQ(lane_pow(x, e), std::pow(x, e));
+        EXPECT_EQ(power_of(power_base(x), e), std::pow(x, e));
+        EXPECT_EQ(power_of(divided(power_base(x), 1.9, std::log(1.9)), e), std::pow(x / 1.9, e));
+        differs += power(x, e) != std::pow(x, e);
+    }
+    // The polynomials are not glibc's: were they equal everywhere, the check above would prove nothing.
+    EXPECT_GT(differs, 0);
 }

@@ -6,14 +6,17 @@
 //   (whether some lane may hold: lets one contact skip the branches it is not on, which changes no selected value;
 //   a vector answers true, every branch computed, as contacts arrive in random branch order), and
 //   where_each(mask, f, v...): calls f(double&...) lane by lane, only for the lanes where mask holds (the rare
-//   steps that need a libm function: cbrt — so both builds call the same libm and get the same bits);
+//   steps that keep a libm function on both paths: rathbone's pow, adhesion's expm1 and log1p — so both builds call
+//   the same libm and get the same bits);
 //   some(mask) (whether some lane holds, tested for real also on a vector: for branches that few contacts take,
 //   such as the blend windows of fit_junction.hpp); truncate(x) (towards zero), and the two exact bit operations
 //   the lane-generic exp, log and cube root of kernels/lane_math.hpp need: log_reduce and frexp_normal (exponent
-//   and mantissa) and exp2_integer (2^q for an integral q).
+//   and mantissa) and exp2_integer (2^q for an integral q). The exp, log and pow of the fits are glibc's for
+//   T = double and those polynomials for a vector (kernels/lane_math.hpp: the paths agree within 1e-14 there).
 // Branches become masks: every branch's value is computed and the mask selects. Because + − × ÷ and √ are
 // correctly rounded in IEEE arithmetic, and FMA contraction is off in every translation unit that instantiates a
-// law (EPC_KERNEL_OPTIONS: -ffp-contract=off), both builds give the same bits for the same inputs.
+// law (EPC_KERNEL_OPTIONS: -ffp-contract=off), both builds give the same bits for the same inputs wherever the code
+// uses only those.
 // This header is the T = double half; the vector half lives beside the vector kernel.
 #pragma once
 
@@ -115,6 +118,22 @@ struct LaneResponse {
 };
 
 constexpr double branch_code(Branch b) { return static_cast<double>(static_cast<std::int32_t>(b)); }
+
+inline LaneResponse<double> to_lanes(const NormalResponse& r) {
+    return LaneResponse<double>{r.force, r.stiffness, r.contact_radius, branch_code(r.branch)};
+}
+
+// std::fmax and std::fmin, lane-generic and inlined, with their results in every case (the larger or smaller; the
+// other argument if one is NaN; b when they compare equal, as x86-64's maxsd and minsd, which libm's fmax and fmin
+// use): for the generic x86-64 build the compiler calls libm for them.
+template <class T>
+T larger_of(T a, T b) {
+    return choose((a > b) | !(b == b), a, b);
+}
+template <class T>
+T smaller_of(T a, T b) {
+    return choose((a < b) | !(b == b), a, b);
+}
 
 inline NormalResponse to_response(const LaneResponse<double>& r) {
     return NormalResponse{r.force, r.stiffness, r.contact_radius, static_cast<Branch>(static_cast<std::int32_t>(r.branch))};

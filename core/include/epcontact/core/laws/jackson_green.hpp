@@ -97,35 +97,38 @@ struct JacksonGreen : MaxOverlapHistory {
     }
 
     // The published fit P/P_c(x) for x > 0 and its derivative, with the contact-radius factor (x/1.9)^{B/2}.
-    // Lane-generic; every power of x is e^{p ln x} from one ln x (kernels/lane_math.hpp: the same bits on every
-    // path), and u^{−1.7} = u^{−0.7}/u.
+    // Lane-generic; the powers and exponentials are kernels/lane_math.hpp's (glibc's for one contact; for a vector
+    // the polynomials, every power of x from one ln x and both powers of u from one ln u).
     template <class T>
     struct Fit {
         BasicFitValue<T> f;
         T radius_factor;
     };
     template <class T>
+    static T radius_factor(const Parameters& p, const PowerBase<T>& x) {
+        return power_of(divided(x, hertz_limit, log_hertz_limit), 0.5 * p.exponent_b);
+    }
+    template <class T>
     static Fit<T> published_fit_lanes(const Parameters& p, T x) {
-        const T log_x = logarithm(x);
-        const T x512 = power_from_log(log_x, 5.0 / 12.0);
-        const T t1 = exponential(-0.25 * x512) * x * root(x);
+        const PowerBase<T> base = power_base(x);
+        const T x512 = power_of(base, 5.0 / 12.0);
+        const T t1 = lane_exp(-0.25 * x512) * x * root(x);
         const T dt1 = t1 * (1.5 - 0.25 * (5.0 / 12.0) * x512) / x;
         // a/R = √(R* δ)(x/1.9)^{B/2} / (λ R*) = √(x δ_c/R*) (x/1.9)^{B/2} / λ
-        const T radius_factor = power_from_log(log_x - log_hertz_limit, 0.5 * p.exponent_b);
-        const T u = root(x * p.yield_ratio) * radius_factor / p.radius_scale;
+        const T factor = radius_factor(p, base);
+        const T u = root(x * p.yield_ratio) * factor / p.radius_scale;
         const T du = u * 0.5 * (1.0 + p.exponent_b) / x;
-        const T u07 = power(u, -0.7);
-        const T e2 = exponential(-0.82 * u07);
+        const PowerBase<T> base_u = power_base(u);
+        const T e2 = lane_exp(-0.82 * power_of(base_u, -0.7));
         const T hardness = 2.84 * (1.0 - e2); // H_G/σ_y
-        const T dhardness = -2.84 * e2 * (0.82 * 0.7) * (u07 / u) * du;
-        const T x59 = power_from_log(log_x, 5.0 / 9.0);
-        const T m = exponential_minus_one(-x59 / 25.0);
-        const T g = -m;
-        const T dg = (1.0 + m) * (5.0 / 9.0) * x59 / (25.0 * x);
+        const T dhardness = -2.84 * e2 * (0.82 * 0.7) * power_of(base_u, -1.7) * du;
+        const T x59 = power_of(base, 5.0 / 9.0);
+        const T g = -lane_expm1(-x59 / 25.0);
+        const T dg = lane_exp(-x59 / 25.0) * (5.0 / 9.0) * x59 / (25.0 * x);
         const double k = 4.0 / p.pressure_factor;
         const T t2 = k * hardness * g * x;
         const T dt2 = k * (dhardness * g * x + hardness * dg * x + hardness * g);
-        return {{t1 + t2, dt1 + dt2}, radius_factor};
+        return {{t1 + t2, dt1 + dt2}, factor};
     }
     static FitValue published_fit(const Parameters& p, double x) { return published_fit_lanes(p, x).f; }
 
@@ -166,20 +169,20 @@ struct JacksonGreen : MaxOverlapHistory {
         // Lanes not fitted compute at x = 2 (a valid argument; their values are not selected).
         const T x = choose(fitted, overlap / critical, T(2.0));
         BasicFitValue<T> left, right;
-        T radius_factor(1.0);
+        T factor(1.0);
         if (any(needs_left(p.junction, x))) left = hertz_fit(x);
         if (any(fitted & needs_right(p.junction, x))) {
             const Fit<T> fit = published_fit_lanes(p, x);
             right = fit.f;
-            radius_factor = fit.radius_factor;
+            factor = fit.radius_factor;
         } else if (any(x > hertz_limit)) {  // Hertz's force past 1.9 δ_c (an upward jump), the fit's radius
-            radius_factor = power_from_log(logarithm(x) - log_hertz_limit, 0.5 * p.exponent_b);
+            factor = radius_factor(p, power_base(x));
         }
-        radius_factor = choose(x > hertz_limit, radius_factor, T(1.0));
+        factor = choose(x > hertz_limit, factor, T(1.0));
         const BasicFitValue<T> f = joined_fit(p.junction, x, left, right);
         r.force = choose(r.plastic, critical_force * f.value, r.force);
         r.stiffness = choose(r.plastic, critical_force / critical * f.slope, r.stiffness);
-        r.contact_radius = choose(r.plastic, h.contact_radius * radius_factor, r.contact_radius);
+        r.contact_radius = choose(r.plastic, h.contact_radius * factor, r.contact_radius);
         return r;
     }
 
@@ -188,7 +191,7 @@ struct JacksonGreen : MaxOverlapHistory {
     static BasicEtsionUnloading<T> unloading_shape(const Parameters& p, T x) {
         if (p.unloading == etsion_kligerman_kadin) return etsion_unloading(x);
         const T capped = choose(x < residual_cap, x, T(residual_cap));
-        return {1.02 * (1.0 - power((capped + 5.9) / 6.9, -0.54)), T(1.5)};
+        return {1.02 * (1.0 - lane_pow((capped + 5.9) / 6.9, -0.54)), T(1.5)};
     }
 
     // Every branch is evaluated and selected by masks (lane-generic, kernels/lanes.hpp: the handle, the scalar and

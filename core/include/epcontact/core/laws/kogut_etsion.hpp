@@ -92,9 +92,9 @@ struct KogutEtsion : MaxOverlapHistory {
         return p;
     }
 
-    // The joined fit F/F_c at x > 0, lane-generic: Hertz, the two power laws (from one ln x, kernels/lane_math.hpp:
-    // the same bits on every path) and the fully plastic line, joined at x = 1, 6 and 110; a piece is computed only
-    // if some lane needs it.
+    // The joined fit F/F_c at x > 0, lane-generic: Hertz, the two power laws (kernels/lane_math.hpp: std::pow for
+    // one contact, from one ln x for a vector) and the fully plastic line, joined at x = 1, 6 and 110; a piece is
+    // computed only if some lane needs it.
     template <class T>
     static BasicFitValue<T> loading_fit(const Parameters& p, T x) {
         using M = mask_t<T>;
@@ -108,9 +108,9 @@ struct KogutEtsion : MaxOverlapHistory {
         BasicFitValue<T> fh, fl, fg, fp;
         if (any(hertz)) fh = hertz_fit(x);
         if (any(low | high)) {
-            const T log_x = logarithm(x);
-            if (any(low)) fl = power_fit_from_log(low_coefficient, low_exponent, x, log_x);
-            if (any(high)) fg = power_fit_from_log(high_coefficient, high_exponent, x, log_x);
+            const PowerBase<T> base = power_base(x);
+            if (any(low)) fl = power_fit(low_coefficient, low_exponent, x, base);
+            if (any(high)) fg = power_fit(high_coefficient, high_exponent, x, base);
         }
         if (any(third)) fp = BasicFitValue<T>{p.plastic_slope * x, T(p.plastic_slope)};
         BasicFitValue<T> r;

@@ -105,7 +105,8 @@ struct Thornton {
             const T unloading_radius = radius * (hertz_terms(modulus, radius, dmax).force / fmax);
             // (F_m/K)^{1/3} with libm's bits on every path (kernels/lane_math.hpp's cube_root); lanes not unloading
             // take 1 (a valid argument; their values are not selected).
-            const T elastic_recovery = cube_root(choose(unloading, fmax / hertz_constant(modulus, unloading_radius), T(1.0)));
+            const T elastic_recovery =
+                cube_root(choose(unloading, fmax / hertz_constant(modulus, unloading_radius), T(1.0)));
             const T residual_overlap = dmax - elastic_recovery * elastic_recovery;
             unloaded = hertz_terms(modulus, unloading_radius, overlap - residual_overlap);
             on_unloading = unloading & (!(overlap <= residual_overlap));

@@ -26,13 +26,14 @@ struct BasicEtsionUnloading {
 };
 using EtsionUnloading = BasicEtsionUnloading<double>;
 
-// x = δ_max/δ_c > 1. The powers of x share ln x (kernels/lane_math.hpp: the same bits on every path).
+// x = δ_max/δ_c > 1. The powers of x share its PowerBase (kernels/lane_math.hpp: std::pow for one contact, one
+// logarithm for a vector).
 template <class T>
 BasicEtsionUnloading<T> etsion_unloading(T x) {
     BasicEtsionUnloading<T> u;
-    const T log_x = logarithm(x);
-    u.residual_ratio = (1.0 - power_from_log(log_x, -0.28)) * (1.0 - power_from_log(log_x, -0.69));
-    const T published = 1.5 * power_from_log(choose(x < 110.0, log_x, logarithm(T(110.0))), -0.0331);
+    const PowerBase<T> base = power_base(x);
+    u.residual_ratio = (1.0 - power_of(base, -0.28)) * (1.0 - power_of(base, -0.69));
+    const T published = 1.5 * power_of(choose(x < 110.0, base, power_base(T(110.0))), -0.0331);
     const T stable = minimum_stable_exponent(u.residual_ratio);
     u.exponent = choose(published < stable, stable, published);
     return u;

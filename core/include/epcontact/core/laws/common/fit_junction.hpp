@@ -41,14 +41,15 @@ BasicFitValue<T> choose(mask_t<T> mask, const BasicFitValue<T>& a, const BasicFi
     return {choose(mask, a.value, b.value), choose(mask, a.slope, b.slope)};
 }
 
-// f = c x^p, a power-law fit, from ln x (kernels/lane_math.hpp; several fits of one x share it).
+// f = c x^p, a power-law fit, from x's PowerBase (kernels/lane_math.hpp: std::pow for one contact; for a vector,
+// several fits of one x share its logarithm).
 template <class T>
-BasicFitValue<T> power_fit_from_log(double coefficient, double exponent, T x, T log_x) {
-    const T f = coefficient * power_from_log(log_x, exponent);
+BasicFitValue<T> power_fit(double coefficient, double exponent, T x, const PowerBase<T>& base) {
+    const T f = coefficient * power_of(base, exponent);
     return {f, exponent * f / x};
 }
 inline FitValue power_fit(double coefficient, double exponent, double x) {
-    return power_fit_from_log(coefficient, exponent, x, logarithm(x));
+    return power_fit(coefficient, exponent, x, power_base(x));
 }
 
 struct FitJunction {
@@ -101,21 +102,19 @@ mask_t<T> needs_right(const FitJunction& j, T x) {
 
 // The joined curve at x > 0 from the two pieces' values there (lane-generic; a piece a lane does not need may hold
 // anything). Left of the junction it is a, right of it b, and in a blend window the blend of their logarithms,
-// computed only when some lane is in it. The logs and the exp are kernels/lane_math.hpp's (the same bits on every
-// path).
+// computed only when some lane is in it (kernels/lane_math.hpp's lane_log and lane_exp: glibc's for one contact).
 template <class T>
 BasicFitValue<T> joined_fit(const FitJunction& j, T x, const BasicFitValue<T>& fa, const BasicFitValue<T>& fb) {
     if (j.blend_width == 0.0) return choose(x < j.end, fa, fb);
     BasicFitValue<T> r = choose(x <= j.published, fa, fb);
     const mask_t<T> window = (x > j.published) & (x < j.end);
     if (!some(window)) return r;
-    const T t = logarithm(x / j.published) / j.blend_width;
+    const T t = lane_log(x / j.published) / j.blend_width;
     const T s = t * t * (3.0 - 2.0 * t);
     const T ds_dx = 6.0 * t * (1.0 - t) / (x * j.blend_width);
-    const T log_a = logarithm(fa.value), log_b = logarithm(fb.value);
-    const T log_ratio = log_b - log_a;
+    const T log_ratio = lane_log(fb.value / fa.value);
     BasicFitValue<T> blend;
-    blend.value = exponential((1.0 - s) * log_a + s * log_b);
+    blend.value = lane_exp((1.0 - s) * lane_log(fa.value) + s * lane_log(fb.value));
     blend.slope = blend.value * ((1.0 - s) * fa.slope / fa.value + s * fb.slope / fb.value + ds_dx * log_ratio);
     return choose(window, blend, r);
 }

@@ -44,8 +44,8 @@ T minimum_stable_exponent(T residual_ratio) {
 }
 
 // The response at overlap δ < δ_m (callers handle δ ≥ δ_m on the loading curve). Separated at and below δ_r.
-// Lane-generic: n = 3/2 and n = 1 take a square root and products; any other n takes s^n = e^{n ln s}
-// (kernels/lane_math.hpp: the same bits on every path), computed only when some contact is on such a curve.
+// Lane-generic: n = 3/2 and n = 1 take a square root and products; any other n takes s^n (kernels/lane_math.hpp's
+// lane_pow: std::pow for one contact, e^{n ln s} for a vector), computed only when some contact is on such a curve.
 template <class T>
 LaneResponse<T> unloading_lanes(const BasicUnloadingCurve<T>& c, T overlap) {
     using M = mask_t<T>;
@@ -60,7 +60,7 @@ LaneResponse<T> unloading_lanes(const BasicUnloadingCurve<T>& c, T overlap) {
     const T scaled = c.max_force * s;
     T force = choose(three_halves, scaled * root_s, scaled);
     const M general = on_curve & (!(three_halves | linear));
-    if (some(general)) force = choose(general, c.max_force * power(s, c.exponent), force);
+    if (some(general)) force = choose(general, c.max_force * lane_pow(s, c.exponent), force);
     r.force = choose(on_curve, force, zero);
     r.stiffness = choose(on_curve, c.exponent * force / above_residual, zero);
     r.contact_radius = choose(on_curve, c.max_contact_radius * root_s, zero);
