@@ -1,14 +1,21 @@
 // State that survives versions: checkpoint.txt was written by an earlier library (write_checkpoint.cpp says how);
 // this library must load every stored state through the public ABI and continue it to the very same numbers, bit
 // for bit: through the contact handle, through epc_contact_update for the bare laws, and through the batch call
-// with SoA and AoS state. Slot names must match too: a state layout may only change with a new record format.
+// with SoA and AoS state, on the scalar batch kernel and on the one the library chooses (the vector kernel: bit for
+// bit too, except the laws whose fits it computes with vector exp, log and pow, within 1e-14; Continue::batch).
+// Slot names must match too: a state layout may only change with a new record format.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <iostream>
 #include <string>
 #include <vector>
 
+#include "../support/vector_bound.hpp"
 #include "checkpoint_io.hpp"
 
 namespace {
@@ -93,7 +100,7 @@ struct Continue : testing::TestWithParam<size_t> {
             << "the stored state is refused: " << epc_last_error();
         return std::unique_ptr<epc_contact, ContactDeleter>(c);
     }
-    void batch(bool aos);
+    void batch(bool aos, bool scalar_kernel);
     std::unique_ptr<epc_law, LawDeleter> law;
 };
 
@@ -141,8 +148,41 @@ TEST_P(ContinueBare, ThroughThePlainUpdate) {
 }
 
 // Two copies of the stored contact in one batch, state SoA (slot-major) or AoS (contact-major, as LAMMPS history).
-void Continue::batch(bool aos) {
+// The batch kernel the library chooses (the vector kernel where the CPU has one) or the scalar one
+// (EPCONTACT_BATCH_KERNEL=scalar). Bit for bit, except the vector kernel on the laws whose fits it computes with
+// kernels/lane_math.hpp's exp, log and pow instead of glibc's: within 1e-14 relative of the stored value on the
+// record's scale, the largest magnitude stored for that quantity over the continuation (tests/support/
+// vector_bound.hpp: near the opening point the force tends to zero, its error does not); their scalar batch, as the
+// handle, stays bit for bit.
+struct BatchKernel {
+    explicit BatchKernel(bool scalar) {
+        if (scalar) setenv("EPCONTACT_BATCH_KERNEL", "scalar", 1);
+    }
+    ~BatchKernel() { unsetenv("EPCONTACT_BATCH_KERNEL"); }
+};
+
+void Continue::batch(bool aos, bool scalar_kernel) {
     const checkpoint::Record& r = record();
+    const BatchKernel kernel(scalar_kernel);
+    const bool bounded = !scalar_kernel && vector_bound::takes_vector_math(r.law_name);
+    double force_scale = 0, stiffness_scale = 0, radius_scale = 0, tangential_scale = 0;
+    for (const checkpoint::Step& step : r.continuation) {
+        force_scale = std::max(force_scale, std::fabs(step.output.force));
+        stiffness_scale = std::max(stiffness_scale, std::fabs(step.output.stiffness));
+        radius_scale = std::max(radius_scale, std::fabs(step.output.contact_radius));
+        for (int d = 0; d < 3; ++d) tangential_scale = std::max(tangential_scale, std::fabs(step.output.tangential_force[d]));
+    }
+    // EXPECT_BITS, or for a bounded law's vector kernel the bound (and the largest difference, reported below).
+    double worst = 0;
+    auto expect = [&](double got, double want, double scale, const std::string& what) {
+        if (!bounded) {
+            EXPECT_BITS(got, want, what);
+            return;
+        }
+        const double d = vector_bound::difference(got, want, scale);
+        worst = std::max(worst, d);
+        EXPECT_LE(d, vector_bound::relative) << what << ": " << hex(got) << " vs " << hex(want) << " (scale " << scale << ")";
+    };
     constexpr int64_t n = 2;
     const int64_t slots = static_cast<int64_t>(r.state.size());
     std::vector<double> state(static_cast<size_t>(n * slots));
@@ -183,13 +223,13 @@ void Continue::batch(bool aos) {
         const epc_contact_output& want = r.continuation[s].output;
         for (int64_t i = 0; i < n; ++i) {
             const std::string at = "step " + std::to_string(s) + " contact " + std::to_string(i) + " ";
-            EXPECT_BITS(force[i], want.force, at + "force");
-            EXPECT_BITS(stiffness[i], want.stiffness, at + "stiffness");
-            EXPECT_BITS(contact_radius[i], want.contact_radius, at + "contact radius");
+            expect(force[i], want.force, force_scale, at + "force");
+            expect(stiffness[i], want.stiffness, stiffness_scale, at + "stiffness");
+            expect(contact_radius[i], want.contact_radius, radius_scale, at + "contact radius");
             EXPECT_EQ(branch[i], want.branch) << at << "branch";
             for (int d = 0; d < 3; ++d) {
                 if (r.config.effects & EPC_EFFECT_TANGENTIAL) {
-                    EXPECT_BITS(tangential_force[3 * i + d], want.tangential_force[d], at + "tangential force");
+                    expect(tangential_force[3 * i + d], want.tangential_force[d], tangential_scale, at + "tangential force");
                 }
                 if (r.config.effects & EPC_EFFECT_ROLLING) {
                     EXPECT_BITS(rolling_torque[3 * i + d], want.rolling_torque[d], at + "rolling torque");
@@ -199,11 +239,15 @@ void Continue::batch(bool aos) {
     }
     for (int64_t i = 0; i < n; ++i)
         for (int64_t k = 0; k < slots; ++k)
-            EXPECT_BITS(slot(i, k), r.final_state[static_cast<size_t>(k)], r.slot_names[static_cast<size_t>(k)]);
+            expect(slot(i, k), r.final_state[static_cast<size_t>(k)], std::fabs(r.final_state[static_cast<size_t>(k)]),
+                   r.slot_names[static_cast<size_t>(k)]);
+    if (bounded) std::cout << "[vector bound] " << r.law_name << ": largest relative difference " << worst << "\n";
 }
 
-TEST_P(Continue, ThroughTheBatchSoA) { batch(false); }
-TEST_P(Continue, ThroughTheBatchAoS) { batch(true); }
+TEST_P(Continue, ThroughTheBatchSoA) { batch(false, false); }
+TEST_P(Continue, ThroughTheBatchAoS) { batch(true, false); }
+TEST_P(Continue, ThroughTheScalarBatchSoA) { batch(false, true); }
+TEST_P(Continue, ThroughTheScalarBatchAoS) { batch(true, true); }
 
 std::vector<size_t> indices(bool bare_only) {
     std::vector<size_t> all;

@@ -5,7 +5,9 @@
 //   - every unloading curve lies below the virgin curve (so no unload–reload loop can create energy);
 //   - the force is continuous at every branch switch (located to adjacent doubles by bisection);
 //   - random closed cycles, walked in fine substeps, dissipate (work ≥ 0), also cycles closed at any mid point;
-//   - the batch kernel gives bit-identical forces and states to the per-contact handle.
+//   - the batch kernel gives bit-identical forces and states to the per-contact handle (the vector kernel on
+//     jackson_green and kogut_etsion: forces within 1e-14 relative on the contact's scale, stiffnesses within the
+//     looser bound of tests/support/vector_bound.hpp; their states, the largest overlap, stay bit for bit).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/vector_bound.hpp"
 #include "law_reference.hpp"
 
 namespace {
@@ -290,13 +293,26 @@ TEST_P(Invariants, BatchMatchesHandlesBitForBit) {
     b.force = force.data();
     b.stiffness = stiffness.data();
     b.branch = branch.data();
+    // The default kernel is the vector one where the CPU has it: a bound for the laws whose fits it computes with
+    // vector exp, log and pow, on each contact's largest |F| and |k| so far.
+    const bool bounded = vector_bound::takes_vector_math(GetParam().law);
+    std::vector<double> force_scale(n, 0.0), stiffness_scale(n, 0.0);
     for (int step = 0; step < 60; ++step) {
         for (int i = 0; i < n; ++i) overlap[i] = (u(rng) - 0.1) * 0.5 * dtop;
         ASSERT_EQ(epc_batch_update(law.get(), &b), EPC_OK) << epc_last_error();
         for (int i = 0; i < n; ++i) {
             const Sample s = update(handles[i].get(), overlap[i]);
-            ASSERT_EQ(s.force, force[i]);
-            ASSERT_EQ(s.stiffness, stiffness[i]);
+            force_scale[i] = std::max(force_scale[i], std::fabs(s.force));
+            stiffness_scale[i] = std::max(stiffness_scale[i], std::fabs(s.stiffness));
+            if (bounded) {
+                ASSERT_LE(vector_bound::difference(force[i], s.force, force_scale[i]), vector_bound::relative)
+                    << "step " << step << ", contact " << i << ": force " << force[i] << " vs " << s.force;
+                ASSERT_LE(vector_bound::difference(stiffness[i], s.stiffness, stiffness_scale[i]), vector_bound::stiffness_bound)
+                    << "step " << step << ", contact " << i << ": stiffness " << stiffness[i] << " vs " << s.stiffness;
+            } else {
+                ASSERT_EQ(s.force, force[i]);
+                ASSERT_EQ(s.stiffness, stiffness[i]);
+            }
             ASSERT_EQ(s.branch, branch[i]);
             const std::vector<double> hs = get_state(law.get(), handles[i].get());
             for (int k = 0; k < state_size; ++k) ASSERT_EQ(hs[k], state[k * n + i]);

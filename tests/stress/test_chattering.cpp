@@ -4,16 +4,19 @@
 //   - no drift: after the first full cycle the stored state repeats to round-off (we count bit-identical ones),
 //     and so do the forces at both ends of the dither;
 //   - no energy created: the trapezoid work over all cycles is not negative beyond round-off of the loading work;
-//   - force finite and >= 0 throughout; handle and batch agree bit for bit.
+//   - force finite and >= 0 throughout; handle and batch agree bit for bit (the vector kernel on jackson_green and
+//     kogut_etsion: within 1e-14 relative of the largest force the contact had, tests/support/vector_bound.hpp).
 // The dithered points straddle every switch a law has: separation, elastic, δ_y, the maximum, the unloading
 // curve and the residual overlap where an unloaded contact opens.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <vector>
 
+#include "../support/vector_bound.hpp"
 #include "law_test.hpp"
 
 namespace {
@@ -80,14 +83,18 @@ TEST_P(Chattering, TenMillionDitheredUpdatesNeitherDriftNorCreateEnergy) {
     const int64_t slots = law_case().state_size;
     const int radii = 36;
     // One row per (dither kind, radius): radii spread over two decades, so δ_ref differs per contact.
-    std::vector<double> R, base, top, state;
+    std::vector<double> R, base, top, state, force_scale;  // force_scale: the largest |F| of the row's preload
     std::vector<const char*> what;
     for (int r = 0; r < radii; ++r) {
         const double radius = 1e-4 * std::pow(100.0, r / double(radii - 1));
         for (const auto& d : dithers(law.get(), radius, slots)) {
             auto c = stress::create_contact(law.get(), radius);
-            double f;
-            for (double p : d.preload) ASSERT_EQ(epc_contact_update(c.get(), p, &f, nullptr, nullptr), EPC_OK);
+            double f, largest = 0.0;
+            for (double p : d.preload) {
+                ASSERT_EQ(epc_contact_update(c.get(), p, &f, nullptr, nullptr), EPC_OK);
+                largest = std::max(largest, std::fabs(f));
+            }
+            force_scale.push_back(largest);
             const auto st = stress::get_state(c.get(), slots);
             state.insert(state.end(), st.begin(), st.end());
             R.push_back(radius);
@@ -118,6 +125,7 @@ TEST_P(Chattering, TenMillionDitheredUpdatesNeitherDriftNorCreateEnergy) {
     b.state_contact_stride = slots;
     b.force = force.data();
     int64_t drifted_forces = 0;
+    const bool bounded = vector_bound::takes_vector_math(law_case().name);
     for (int64_t t = 0; t < steps; ++t) {
         const bool high = t % 2 == 1;
         for (int64_t i = 0; i < n; ++i) overlap[i] = high ? top[i] : base[i];
@@ -135,6 +143,12 @@ TEST_P(Chattering, TenMillionDitheredUpdatesNeitherDriftNorCreateEnergy) {
         for (int64_t i = 0; i < handles; ++i) {
             double f = -1;
             ASSERT_EQ(epc_contact_update(contacts[i].get(), overlap[i], &f, nullptr, nullptr), EPC_OK);
+            if (bounded) {
+                force_scale[i] = std::max(force_scale[i], std::fabs(f));
+                ASSERT_LE(vector_bound::difference(force[i], f, force_scale[i]), vector_bound::relative)
+                    << what[i] << ": handle " << f << " N, batch " << force[i] << " N at step " << t;
+                continue;
+            }
             ASSERT_EQ(std::memcmp(&f, &force[i], sizeof f), 0) << what[i] << ": handle " << f << " N, batch "
                                                                  << force[i] << " N at step " << t;
         }

@@ -1,5 +1,7 @@
-// The vector batch kernel against the per-contact handle, bit for bit, on every law and every pair of the stress
-// suite's material grid: random overlap paths that put neighbouring contacts on different branches at every step
+// The vector batch kernel against the per-contact handle on every law and every pair of the stress suite's material
+// grid — bit for bit, except for the laws whose vector path takes kernels/lane_math.hpp's exp, log and pow
+// (jackson_green, kogut_etsion: within 1e-14 relative on the contact's scale, tests/support/vector_bound.hpp; their
+// scalar batch stays bit for bit): random overlap paths that put neighbouring contacts on different branches at every step
 // (separated, elastic, plastic, unloading, re-loading, first step below a maximum), each contact with its own R*
 // over four decades. Every instruction set the CPU has runs (EPCONTACT_BATCH_KERNEL = scalar, sse4, avx2, avx512;
 // a level the CPU lacks runs the best below it, still compared), with SoA state and unit strides, with AoS state
@@ -16,11 +18,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <iostream>
+#include <map>
 #include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "../support/vector_bound.hpp"
 #include "law_test.hpp"
 
 namespace {
@@ -35,7 +40,27 @@ struct KernelLevel {
     ~KernelLevel() { unsetenv("EPCONTACT_BATCH_KERNEL"); }
 };
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+using vector_bound::same_bits;
+
+// The largest difference measured per law and quantity (vector_bound::difference) over every test of this binary,
+// printed after each comparison run of a law that has a bound.
+struct Worst {
+    double value = 0.0;
+    std::string at;
+    void add(double d, const std::string& where) {
+        if (d > value) {
+            value = d;
+            at = where;
+        }
+    }
+};
+struct LawWorst {
+    Worst force, damped_force, adhesive_force, stiffness, contact_radius, state, effect_state, tangential_force;
+};
+LawWorst& worst_of(const std::string& law) {
+    static std::map<std::string, LawWorst> all;
+    return all[law];
+}
 
 // The effect combinations compared (the law's restitution 0.5 and μ 0.4).
 struct EffectCase {
@@ -194,6 +219,16 @@ void compare_all(const stress::LawCase& c, const stress::PairCase& pair, int64_t
             layouts.emplace_back(kind, count, slots, radii, masses);
     std::vector<EffectInput> inputs(static_cast<size_t>(count));
     for (auto& in : inputs) in.normal = unit_vector(rng);
+    // The laws with a bound: each contact's scale per quantity, the largest magnitude the handle gave it so far
+    // (tests/support/vector_bound.hpp says why).
+    const bool bounded = vector_bound::takes_vector_math(c.name);
+    LawWorst& worst = worst_of(c.name);
+    struct Scale {
+        double force = 0.0, stiffness = 0.0, contact_radius = 0.0, tangential_force = 0.0;
+        std::vector<double> state;
+    };
+    std::vector<Scale> scales(static_cast<size_t>(count));
+    for (Scale& sc : scales) sc.state.assign(static_cast<size_t>(slots), 0.0);
     for (int step = 0; step < steps; ++step) {
         // The second half of a broadcast run gives every contact the same overlap (stride 0), from the different
         // states the first half left.
@@ -249,8 +284,21 @@ void compare_all(const stress::LawCase& c, const stress::PairCase& pair, int64_t
             radius[j] = out.contact_radius;
             for (int k = 0; k < 3; ++k) tforce[j * 3 + static_cast<size_t>(k)] = out.tangential_force[k];
         }
+        std::vector<std::vector<double>> states(static_cast<size_t>(count));
+        for (int64_t i = 0; i < count; ++i) {
+            const size_t j = static_cast<size_t>(i);
+            states[j] = stress::get_state(handles[j].get(), slots);
+            Scale& sc = scales[j];
+            sc.force = std::max(sc.force, std::fabs(force[j]));
+            sc.stiffness = std::max(sc.stiffness, std::fabs(stiffness[j]));
+            sc.contact_radius = std::max(sc.contact_radius, std::fabs(radius[j]));
+            for (size_t k = 0; k < 3; ++k) sc.tangential_force = std::max(sc.tangential_force, std::fabs(tforce[j * 3 + k]));
+            for (size_t k = 0; k < static_cast<size_t>(slots); ++k) sc.state[k] = std::max(sc.state[k], std::fabs(states[j][k]));
+        }
         for (size_t l = 0; l < layouts.size(); ++l) {
             Layout& layout = layouts[l];
+            // The scalar batch runs the handle's code with T = double: bit for bit for every law.
+            const bool within_bound = bounded && std::string(levels[l / 2]) != "scalar";
             const KernelLevel level(levels[l / 2]);
             for (int64_t i = 0; i < count; ++i) {
                 const size_t j = static_cast<size_t>(i), in = static_cast<size_t>(i * layout.in_stride()),
@@ -270,19 +318,61 @@ void compare_all(const stress::LawCase& c, const stress::PairCase& pair, int64_t
                              a = static_cast<size_t>(i * b.contact_radius_stride);
                 const std::string at = what + ", " + levels[l / 2] + (layout.kind == Layout::aos ? " AoS" : " SoA") +
                                        ", step " + std::to_string(step) + ", contact " + std::to_string(i);
-                ASSERT_TRUE(same_bits(layout.force[o], force[j])) << at << ": force " << layout.force[o] << " vs " << force[j];
-                ASSERT_TRUE(same_bits(layout.stiffness[o], stiffness[j])) << at << ": stiffness";
-                ASSERT_TRUE(same_bits(layout.contact_radius[a], radius[j])) << at << ": contact radius";
+                const std::vector<double>& state = states[j];
+                const Scale& sc = scales[j];
                 ASSERT_EQ(layout.branch[o], stress::branch_of(handles[j].get())) << at << ": branch";
-                const std::vector<double> state = stress::get_state(handles[j].get(), slots);
-                for (int64_t k = 0; k < slots; ++k)
-                    ASSERT_TRUE(same_bits(layout.slot(i, k), state[static_cast<size_t>(k)])) << at << ": state slot " << k;
-                if (tangential)
-                    for (size_t k = 0; k < 3; ++k)
-                        ASSERT_TRUE(same_bits(layout.tangential_force[static_cast<size_t>(i * b.tangential_force_stride) + k],
-                                              tforce[j * 3 + k]))
-                            << at << ": tangential force " << k << " " << layout.tangential_force[static_cast<size_t>(i * b.tangential_force_stride) + k]
-                            << " vs " << tforce[j * 3 + k];
+                if (within_bound) {
+                    auto check = [&](Worst& w, double got, double want, double scale, double bound,
+                                     const std::string& what_value) {
+                        const double d = vector_bound::difference(got, want, scale);
+                        w.add(d, at + ", " + what_value);
+                        ASSERT_LE(d, bound) << at << ": " << what_value << " " << got << " vs " << want << " (scale "
+                                            << scale << ")";
+                    };
+                    using namespace vector_bound;
+                    const bool adhesive = (effects.effects & EPC_EFFECT_ADHESION) != 0;
+                    // An adhesive contact's force scale includes its pull-off force (JKR 3πΓR*/2, DMT 2πΓR*), which
+                    // its force passes through zero to reach; the tangential force's, the Coulomb limit μ F.
+                    const double pull_off = adhesive ? (effects.adhesion_model == EPC_ADHESION_DMT ? 2.0 : 1.5) *
+                                                           M_PI * effects.surface_energy * radii[j]
+                                                     : 0.0;
+                    const double force_scale = std::max(sc.force, pull_off);
+                    Worst& force_worst = adhesive ? worst.adhesive_force : damped ? worst.damped_force : worst.force;
+                    check(force_worst, layout.force[o], force[j], force_scale,
+                          adhesive ? adhesive_bound : damped ? damped_force_bound : force_bound, "force");
+                    check(worst.stiffness, layout.stiffness[o], stiffness[j], sc.stiffness, adhesive ? adhesive_bound : stiffness_bound,
+                          "stiffness");
+                    check(worst.contact_radius, layout.contact_radius[a], radius[j], sc.contact_radius,
+                          adhesive ? adhesive_bound : contact_radius_bound, "contact radius");
+                    // An effect's slots (the tangential spring's force, adhesion's neck) on the Coulomb limit's scale
+                    // too, as the tangential force they are.
+                    for (int64_t k = 0; k < slots; ++k) {
+                        const bool law_slot = k < c.state_size;
+                        const double slot_scale = law_slot ? sc.state[static_cast<size_t>(k)]
+                                                           : std::max(sc.state[static_cast<size_t>(k)], 0.4 * force_scale);
+                        check(law_slot ? worst.state : worst.effect_state, layout.slot(i, k), state[static_cast<size_t>(k)],
+                              slot_scale, law_slot ? state_bound : adhesive ? adhesive_bound : effect_state_bound,
+                              "state slot " + std::to_string(k));
+                    }
+                    if (tangential)
+                        for (size_t k = 0; k < 3; ++k)
+                            check(worst.tangential_force, layout.tangential_force[static_cast<size_t>(i * b.tangential_force_stride) + k],
+                                  tforce[j * 3 + k], std::max(sc.tangential_force, 0.4 * force_scale), adhesive ? adhesive_bound : tangential_force_bound,
+                                  "tangential force " + std::to_string(k));
+                    if (::testing::Test::HasFatalFailure()) return;
+                } else {
+                    ASSERT_TRUE(same_bits(layout.force[o], force[j])) << at << ": force " << layout.force[o] << " vs " << force[j];
+                    ASSERT_TRUE(same_bits(layout.stiffness[o], stiffness[j])) << at << ": stiffness";
+                    ASSERT_TRUE(same_bits(layout.contact_radius[a], radius[j])) << at << ": contact radius";
+                    for (int64_t k = 0; k < slots; ++k)
+                        ASSERT_TRUE(same_bits(layout.slot(i, k), state[static_cast<size_t>(k)])) << at << ": state slot " << k;
+                    if (tangential)
+                        for (size_t k = 0; k < 3; ++k)
+                            ASSERT_TRUE(same_bits(layout.tangential_force[static_cast<size_t>(i * b.tangential_force_stride) + k],
+                                                  tforce[j * 3 + k]))
+                                << at << ": tangential force " << k << " " << layout.tangential_force[static_cast<size_t>(i * b.tangential_force_stride) + k]
+                                << " vs " << tforce[j * 3 + k];
+                }
                 // The elements between strided outputs are never written.
                 if (layout.kind == Layout::aos) {
                     ASSERT_EQ(layout.force[o + 1], -7.0) << at;
@@ -290,6 +380,21 @@ void compare_all(const stress::LawCase& c, const stress::PairCase& pair, int64_t
                 }
             }
         }
+    }
+    if (bounded) {
+        auto line = [](const char* name, const Worst& w) {
+            std::cout << "  " << name << " " << w.value << (w.value > 0.0 ? " at " + w.at : std::string()) << "\n";
+        };
+        std::cout << "[vector bound] " << c.name << ", largest relative difference so far (vector vs handle, on the "
+                  << "contact's scale):\n";
+        line("force", worst.force);
+        line("force with damping", worst.damped_force);
+        line("force with adhesion", worst.adhesive_force);
+        line("stiffness", worst.stiffness);
+        line("contact radius", worst.contact_radius);
+        line("law state", worst.state);
+        line("effect state", worst.effect_state);
+        line("tangential force", worst.tangential_force);
     }
 }
 
