@@ -110,3 +110,20 @@ def same_error(binding_call, c_call):
 def bits(a) -> np.ndarray:
     """The raw bits of a float array: equality of bits is bit-identity (also -0.0 vs 0.0 and NaN payloads)."""
     return np.ascontiguousarray(a, dtype=np.float64).view(np.uint64)
+
+
+# The laws whose fits the vector batch kernel computes with its own exp, log and pow (docs/architecture.md, "The
+# vector batch kernel"): there the batch is within a bound of the handle, measured on each contact's largest
+# magnitude so far (near the opening point the force tends to zero, its few-ulp difference does not) — 1e-14 for the
+# force; 1e-12 for the stiffness and 1e-13 for the contact radius, whose sensitivity to the residual overlap grows
+# there (tests/support/vector_bound.hpp); bit for bit for the other laws, and for these on the scalar kernel.
+VECTOR_MATH = {"jackson_green", "kogut_etsion"}
+VECTOR_BOUND = {"force": 1e-14, "stiffness": 1e-12, "contact_radius": 1e-13}
+
+
+def batch_agrees(got, want, scale, bound):
+    """Bit for bit (bound None), or |got - want| <= bound * max(|want|, scale) element by element."""
+    if bound is None:
+        return np.array_equal(bits(got), bits(want))
+    got, want = np.asarray(got, dtype=np.float64), np.asarray(want, dtype=np.float64)
+    return bool(np.all(np.abs(got - want) <= bound * np.maximum(np.abs(want), scale)))

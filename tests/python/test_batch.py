@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import epcontact as ec
-from conftest import RADIUS, bits, make_law, yield_overlap
+from conftest import RADIUS, VECTOR_BOUND, VECTOR_MATH, batch_agrees, bits, make_law, yield_overlap
 
 
 def _path(law, count, steps, seed):
@@ -24,22 +24,6 @@ def _per_contact(law, overlaps, radius):
     return out, np.array([c.state for c in contacts]).reshape(overlaps.shape[1], law.state_size)
 
 
-# The laws whose fits the vector batch kernel computes with its own exp, log and pow (docs/architecture.md, "The
-# vector batch kernel"): there the batch is within a bound of the handle, measured on each contact's largest
-# magnitude so far (near the opening point the force tends to zero, its few-ulp error does not) — 1e-14 for the
-# force; 1e-12 for the stiffness and 1e-13 for the contact radius, whose sensitivity to the residual overlap grows
-# there (tests/support/vector_bound.hpp); bit for bit for the others, and for these on the scalar kernel.
-VECTOR_MATH = {"jackson_green", "kogut_etsion"}
-BOUND = {"force": 1e-14, "stiffness": 1e-12, "contact_radius": 1e-13}
-
-
-def _agrees(got, want, scale, bound):
-    if bound is None:
-        return np.array_equal(bits(got), bits(want))
-    got, want = np.asarray(got), np.asarray(want)
-    return bool(np.all(np.abs(got - want) <= bound * np.maximum(np.abs(want), scale)))
-
-
 def test_batch_equals_per_contact_handles(law_name):
     law = make_law(law_name)
     bounded = law_name in VECTOR_MATH
@@ -53,7 +37,7 @@ def test_batch_equals_per_contact_handles(law_name):
         for name, got in (("force", force), ("stiffness", stiffness), ("contact_radius", radius)):
             handle = np.array([getattr(w, name) for w in want])
             scale[name] = np.maximum(scale[name], np.abs(handle))
-            assert _agrees(got, handle, scale[name], BOUND[name] if bounded else None), name
+            assert batch_agrees(got, handle, scale[name], VECTOR_BOUND[name] if bounded else None), name
         assert branch.tolist() == [int(w.branch) for w in want]
     assert np.array_equal(bits(state), bits(expected_state))
 

@@ -6,7 +6,7 @@ import numpy as np
 from hypothesis import given, strategies as st
 
 import epcontact as ec
-from conftest import LAW_NAMES, RADIUS, MCC, STEEL, bits, make_law, yield_overlap
+from conftest import LAW_NAMES, RADIUS, MCC, STEEL, VECTOR_BOUND, VECTOR_MATH, batch_agrees, bits, make_law, yield_overlap
 
 MATERIALS = st.sampled_from([STEEL, MCC])
 LAWS = st.sampled_from(LAW_NAMES)
@@ -80,8 +80,11 @@ def test_batch_of_one_equals_the_contact_handle(name, path):
     scale = yield_overlap(law)
     contact = ec.Contact(law, RADIUS)
     state, force = law.new_state(1), np.empty(1)
+    bound = VECTOR_BOUND["force"] if name in VECTOR_MATH else None  # conftest: the vector kernel's bound
+    largest = 0.0
     for d in path:
         r = contact.update(d * scale)
         law.batch_update(np.array([d * scale]), RADIUS, state, force)
-        assert bits(force)[0] == bits([r.force])[0]
+        largest = max(largest, abs(r.force))
+        assert batch_agrees(force, [r.force], largest, bound)
         assert np.array_equal(bits(state[0]), bits(contact.state))
