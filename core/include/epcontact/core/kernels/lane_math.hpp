@@ -22,18 +22,19 @@
 //     shared library only, a run-time dependency the library otherwise does not have;
 //   - Highway's Exp(y·Log(x)): 3.5 ns, at most 1.9e-15 — but its polynomials use MulAdd, an FMA on AVX2 and
 //     AVX-512 and a product and a sum on SSE4, so each instruction set would give other bits.
-// And why not these polynomials on the handle too: they are slower there than glibc's (one contact per call:
-// jackson_green 148.5 -> 206.5 ns, kogut_etsion 54.6 -> 92.8 ns per call, bench/README.md) and would move every
-// stored result of these laws by an ulp.
+// And why not these polynomials on the handle too: on one contact they were slower than glibc's (the scalar
+// batch, one contact at a time: jackson_green 148.5 -> 206.5 ns, kogut_etsion 54.6 -> 92.8 ns per contact), and
+// they moved stored results of these laws by an ulp (tests/checkpoint).
 //
-// The bound between the paths (docs/architecture.md, tests/stress/test_vector_batch.cpp): for the laws that take
-// these functions the vector batch gives the handle's force, stiffness, contact radius and state within 1e-14
-// relative; every other law, and Thornton and adhesion (the cube root below is glibc's algorithm on every lane, with
-// libm's bits), stay bit for bit. The force is compared on the contact's force scale, max(|F|, F at the contact's
-// maximum overlap), not on |F| alone: near the opening point the unloading force F_m s^n, s = (δ − δ_res)/(δ_m −
-// δ_res), tends to zero, and an error ε in δ_res (a few ulp of δ_m, from the exp and log of the unloading shape)
-// changes it by about n F_m s^{n−1} δ_m ε/(δ_m − δ_res): a relative error in |F| without bound as s → 0 but one of
-// order ε on F_m, the scale the contact's dynamics sees.
+// The bound between the paths (docs/architecture.md, tests/support/vector_bound.hpp): for the laws that take these
+// functions the vector batch gives the handle's force within 1e-14 relative; every other law, and Thornton and
+// adhesion (the cube root below is glibc's algorithm on every lane, with libm's bits), stay bit for bit. The force
+// is compared on the contact's force scale (the largest |F| along its path), not on |F| alone: near the opening
+// point the unloading force F_m s^n, s = (δ − δ_res)/(δ_m − δ_res), tends to zero, and an error ε in δ_res (a few
+// ulp of δ_m, from the exp and log of the unloading shape) changes it by about n F_m s^{n−1} δ_m ε/(δ_m − δ_res):
+// a relative error in |F| without bound as s → 0 but one of order ε on F_m, the scale the contact's dynamics sees.
+// The stiffness and the contact radius, ∝ s^{n−1} and √s, are more sensitive there (s^{n−2}, s^{−1/2}): their
+// bounds are looser, stated and measured with the force's in docs/architecture.md.
 #pragma once
 
 #include <cmath>
