@@ -5,11 +5,13 @@
 // dependency (a dlopen host, the static archive and the Python extension link exactly as before).
 //
 // Why Highway (docs/architecture.md "The vector batch kernel"): the laws need only + − × ÷, √, compare and select
-// on doubles — each correctly rounded, so the vector lanes give the scalar code's bits — plus libm's pow and cbrt
-// on some lanes, which stay libm (where_each) because the vector libraries do not reproduce glibc's last bits: over
-// 10⁶ log-uniform arguments in (1e-30, 1e30), SLEEF 3.5's Sleef_cbrt_u10 differs from glibc's cbrt on 54 % of
-// them, xsimd 8.1's cbrt on 55 % (measured on Debian 12), and stored states must continue bit for bit
-// (tests/checkpoint). What remains is the SIMD layer and the dispatch: Highway compiles one source for every
+// on doubles — each correctly rounded, so the vector lanes give the scalar code's bits — plus a few transcendental
+// functions: the cube root, written with glibc's algorithm on every lane (libm's bits); exp, log and pow of
+// jackson_green's and kogut_etsion's fits, Highway's algorithms without FMA (kernels/lane_math.hpp: within the
+// bounds stated there of the handle's glibc results); and rathbone's pow and adhesion's expm1 and log1p, libm lane
+// by lane (where_each). The vector libraries do not reproduce glibc's last bits: over 10⁶ log-uniform arguments in
+// (1e-30, 1e30), SLEEF 3.5's Sleef_cbrt_u10 differs from glibc's cbrt on 54 % of them, xsimd 8.1's cbrt on 55 %
+// (measured on Debian 12). What remains is the SIMD layer and the dispatch: Highway compiles one source for every
 // instruction set in one translation unit, each in its own namespace (N_SSE4, N_AVX2, N_AVX3), header-only; xsimd
 // 8.1 needs a translation unit per architecture for the same, and SLEEF has no compare/select/load layer.
 #include "epcontact/core/kernels/vector_batch.hpp"
