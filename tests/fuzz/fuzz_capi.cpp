@@ -190,6 +190,7 @@ void run(fuzz::Input& in) {
     context.config = &config;
     if (trace) print_config(&config);
     epc_law* law = reinterpret_cast<epc_law*>(0x1);
+    fuzz::choose_batch_kernel(config.law);  // harness.hpp: the batch held to the handle's bits
     const int32_t created = CALL(epc_law_create)(&config, &law);
     if (created != EPC_OK) {
         if (!strict && created == EPC_ERR_INTERNAL && std::strstr(CALL(epc_last_error)(), "fits do not cross")) return; // K5

@@ -62,6 +62,7 @@ void run(FuzzedDataProvider& p) {
     if (!(config.effects & EPC_EFFECT_ADHESION)) config.surface_energy = 0.0; // else an error: adhesion not chosen
     choose_adhesion_model(p, config);
     epc_law* law = nullptr;
+    fuzz::choose_batch_kernel(config.law);  // harness.hpp: the batch held to the handle's bits
     const int32_t created = CALL(epc_law_create)(&config, &law);
     if (created != EPC_OK) {
         fuzz::require_clear_failure(created);

@@ -109,6 +109,7 @@ int32_t handle_update(const Family& f, Contact& c, const Step& s, fuzz::Outputs*
 void run(FuzzedDataProvider& p) {
     Family f;
     const epc_law_config base = normal_config(p);
+    fuzz::choose_batch_kernel(base.law);  // harness.hpp: the batch held to the handle's bits
     epc_law_config bare = base;
     bare.effects = 0;
     bare.surface_energy = 0.0; // a surface energy without adhesion is an error

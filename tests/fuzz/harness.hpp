@@ -117,4 +117,19 @@ inline void check_ok_outputs(const Outputs& o, const epc_law_config& c, double r
     }
 }
 
+// The vector batch kernel computes jackson_green's and kogut_etsion's fits with its own exp, log and pow, within
+// stated bounds of the handle's glibc results, not bit for bit (docs/architecture.md, "The vector batch kernel";
+// tests/stress/test_vector_batch.cpp measures it). The harnesses hold the batch and the handles to the same bits,
+// so for these two laws they run the scalar batch kernel, which has the handle's bits; for every other law the
+// kernel the environment chose (the vector one by default).
+inline void choose_batch_kernel(int32_t law) {
+    static const char* const chosen = std::getenv("EPCONTACT_BATCH_KERNEL");
+    if (law == EPC_LAW_JACKSON_GREEN || law == EPC_LAW_KOGUT_ETSION)
+        setenv("EPCONTACT_BATCH_KERNEL", "scalar", 1);
+    else if (chosen)
+        setenv("EPCONTACT_BATCH_KERNEL", chosen, 1);
+    else
+        unsetenv("EPCONTACT_BATCH_KERNEL");
+}
+
 }  // namespace fuzz
