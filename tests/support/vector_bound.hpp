@@ -38,8 +38,9 @@ constexpr double force_bound = relative, tangential_force_bound = relative, stat
 //     (jackson_green);
 //   - the force with damping, whose damping term ∝ √(k m*) carries that stiffness's difference; measured 2.63e-14
 //     (kogut_etsion), 1.24e-14 (jackson_green);
-//   - the effects' state slots (the tangential spring's stored force, on the Coulomb limit's scale); measured
-//     within 1e-14 without adhesion;
+//   - the effects' state slots (the tangential spring's stored force, built from those stiffnesses and radii);
+//     measured 2.0e-14 (kogut_etsion) and 2.6e-14 (jackson_green) on each slot's own largest magnitude, before
+//     the Coulomb limit's scale was taken as well (which can only lower them);
 //   - adhesion (JKR, DMT) on these laws: its curve ends where the contact radius depends on the overlap as a
 //     square root (the pull-off point under overlap control), so an ulp-sized difference in the law's curve
 //     becomes one of order √ε there; measured up to 2.3e-8 in the force (on the contact's scale or its pull-off
