@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <type_traits>
 #include <utility>
 
 #include "epcontact/core/kernels/composite.hpp"
@@ -323,9 +324,18 @@ VectorResult validate_and_run(const typename Law::Parameters& p, const EffectPar
     return VectorResult::done;
 }
 
+// jackson_green and kogut_etsion with adhesion are declined (the batch takes the scalar kernel, bit for bit with
+// the handle): their vector fits differ from glibc's by a few ulp (kernels/lane_math.hpp), and the JKR/DMT curve
+// ends where the contact radius goes as the square root of the overlap's distance to the pull-off point, which
+// turns that ulp into about √ε (measured 2.3e-8 of the force, against 1e-14 allowed between the paths).
+template <class Law>
+inline constexpr bool declines_adhesion = std::is_same_v<Law, JacksonGreen> || std::is_same_v<Law, KogutEtsion>;
+
 template <class Law>
 VectorResult law_batch(const typename Law::Parameters& p, std::int32_t effects, const EffectParameters& e,
                        double ratio, const BatchView& b) {
+    if constexpr (declines_adhesion<Law>)
+        if (effects & adhesion) return VectorResult::declined;
     switch (effects) {
         case 0: return validate_and_run<Law, 0>(p, e, ratio, b);
         case damping: return validate_and_run<Law, damping>(p, e, ratio, b);

@@ -1,7 +1,7 @@
 // The vector batch kernel against the per-contact handle on every law and every pair of the stress suite's material
 // grid — bit for bit, except for the laws whose vector path takes kernels/lane_math.hpp's exp, log and pow
 // (jackson_green, kogut_etsion: within 1e-14 relative on the contact's scale, tests/support/vector_bound.hpp; their
-// scalar batch stays bit for bit): random overlap paths that put neighbouring contacts on different branches at every step
+// scalar batch, and their batch with adhesion, which the vector kernel declines, stay bit for bit): random overlap paths that put neighbouring contacts on different branches at every step
 // (separated, elastic, plastic, unloading, re-loading, first step below a maximum), each contact with its own R*
 // over four decades. Every instruction set the CPU has runs (EPCONTACT_BATCH_KERNEL = scalar, sse4, avx2, avx512;
 // a level the CPU lacks runs the best below it, still compared), with SoA state and unit strides, with AoS state
@@ -55,7 +55,7 @@ struct Worst {
     }
 };
 struct LawWorst {
-    Worst force, damped_force, adhesive_force, stiffness, contact_radius, state, effect_state, tangential_force;
+    Worst force, damped_force, stiffness, contact_radius, state, effect_state, tangential_force;
 };
 LawWorst& worst_of(const std::string& law) {
     static std::map<std::string, LawWorst> all;
@@ -200,7 +200,8 @@ void compare_all(const stress::LawCase& c, const stress::PairCase& pair, int64_t
     stress::LawPtr law(raw);
     int64_t slots = 0;
     ASSERT_EQ(epc_law_state_size(law.get(), &slots), EPC_OK);
-    const bool damped = (effects.effects & EPC_EFFECT_DAMPING) != 0, tangential = (effects.effects & EPC_EFFECT_TANGENTIAL) != 0;
+    const bool damped = (effects.effects & EPC_EFFECT_DAMPING) != 0, tangential = (effects.effects & EPC_EFFECT_TANGENTIAL) != 0,
+               with_adhesion = (effects.effects & EPC_EFFECT_ADHESION) != 0;
     const double R0 = pair.effective_radius();
     std::mt19937_64 rng(7919ull * static_cast<uint64_t>(c.id) + std::hash<std::string>{}(pair.name) % 1000 + count +
                         101ull * static_cast<uint64_t>(effects.effects));
@@ -297,8 +298,9 @@ void compare_all(const stress::LawCase& c, const stress::PairCase& pair, int64_t
         }
         for (size_t l = 0; l < layouts.size(); ++l) {
             Layout& layout = layouts[l];
-            // The scalar batch runs the handle's code with T = double: bit for bit for every law.
-            const bool within_bound = bounded && std::string(levels[l / 2]) != "scalar";
+            // The scalar batch runs the handle's code with T = double: bit for bit for every law; so does an adhesive
+            // batch of the bounded laws, which the vector kernel declines (core/src/vector_batch.cpp).
+            const bool within_bound = bounded && std::string(levels[l / 2]) != "scalar" && !with_adhesion;
             const KernelLevel level(levels[l / 2]);
             for (int64_t i = 0; i < count; ++i) {
                 const size_t j = static_cast<size_t>(i), in = static_cast<size_t>(i * layout.in_stride()),
@@ -330,34 +332,28 @@ void compare_all(const stress::LawCase& c, const stress::PairCase& pair, int64_t
                                             << scale << ")";
                     };
                     using namespace vector_bound;
-                    const bool adhesive = (effects.effects & EPC_EFFECT_ADHESION) != 0;
-                    // An adhesive contact's force scale includes its pull-off force (JKR 3πΓR*/2, DMT 2πΓR*), which
-                    // its force passes through zero to reach; the tangential force's, the Coulomb limit μ F.
-                    const double pull_off = adhesive ? (effects.adhesion_model == EPC_ADHESION_DMT ? 2.0 : 1.5) *
-                                                           M_PI * effects.surface_energy * radii[j]
-                                                     : 0.0;
-                    const double force_scale = std::max(sc.force, pull_off);
-                    Worst& force_worst = adhesive ? worst.adhesive_force : damped ? worst.damped_force : worst.force;
-                    check(force_worst, layout.force[o], force[j], force_scale,
-                          adhesive ? adhesive_bound : damped ? damped_force_bound : force_bound, "force");
-                    check(worst.stiffness, layout.stiffness[o], stiffness[j], sc.stiffness, adhesive ? adhesive_bound : stiffness_bound,
-                          "stiffness");
+                    // The tangential force's scale includes the Coulomb limit μ F of the contact's force scale.
+                    const double force_scale = sc.force;
+                    Worst& force_worst = damped ? worst.damped_force : worst.force;
+                    check(force_worst, layout.force[o], force[j], force_scale, damped ? damped_force_bound : force_bound,
+                          "force");
+                    check(worst.stiffness, layout.stiffness[o], stiffness[j], sc.stiffness, stiffness_bound, "stiffness");
                     check(worst.contact_radius, layout.contact_radius[a], radius[j], sc.contact_radius,
-                          adhesive ? adhesive_bound : contact_radius_bound, "contact radius");
-                    // An effect's slots (the tangential spring's force, adhesion's neck) on the Coulomb limit's scale
-                    // too, as the tangential force they are.
+                          contact_radius_bound, "contact radius");
+                    // An effect's slots (the tangential spring's force) on the Coulomb limit's scale too, as the
+                    // tangential force they are.
                     for (int64_t k = 0; k < slots; ++k) {
                         const bool law_slot = k < c.state_size;
                         const double slot_scale = law_slot ? sc.state[static_cast<size_t>(k)]
                                                            : std::max(sc.state[static_cast<size_t>(k)], 0.4 * force_scale);
                         check(law_slot ? worst.state : worst.effect_state, layout.slot(i, k), state[static_cast<size_t>(k)],
-                              slot_scale, law_slot ? state_bound : adhesive ? adhesive_bound : effect_state_bound,
+                              slot_scale, law_slot ? state_bound : effect_state_bound,
                               "state slot " + std::to_string(k));
                     }
                     if (tangential)
                         for (size_t k = 0; k < 3; ++k)
                             check(worst.tangential_force, layout.tangential_force[static_cast<size_t>(i * b.tangential_force_stride) + k],
-                                  tforce[j * 3 + k], std::max(sc.tangential_force, 0.4 * force_scale), adhesive ? adhesive_bound : tangential_force_bound,
+                                  tforce[j * 3 + k], std::max(sc.tangential_force, 0.4 * force_scale), tangential_force_bound,
                                   "tangential force " + std::to_string(k));
                     if (::testing::Test::HasFatalFailure()) return;
                 } else {
@@ -389,7 +385,6 @@ void compare_all(const stress::LawCase& c, const stress::PairCase& pair, int64_t
                   << "contact's scale):\n";
         line("force", worst.force);
         line("force with damping", worst.damped_force);
-        line("force with adhesion", worst.adhesive_force);
         line("stiffness", worst.stiffness);
         line("contact radius", worst.contact_radius);
         line("law state", worst.state);

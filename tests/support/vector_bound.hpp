@@ -40,18 +40,14 @@ constexpr double force_bound = relative, tangential_force_bound = relative, stat
 //     (kogut_etsion), 1.24e-14 (jackson_green);
 //   - the effects' state slots (the tangential spring's stored force, built from those stiffnesses and radii);
 //     measured 2.0e-14 (kogut_etsion) and 2.6e-14 (jackson_green) on each slot's own largest magnitude, before
-//     the Coulomb limit's scale was taken as well (which can only lower them);
-//   - adhesion (JKR, DMT) on these laws: its curve ends where the contact radius depends on the overlap as a
-//     square root (the pull-off point under overlap control), so an ulp-sized difference in the law's curve
-//     becomes one of order √ε there; measured up to 2.3e-8 in the force (on the contact's scale or its pull-off
-//     force), 5.0e-9 in the stiffness, 2.4e-14 in the contact radius, 2.2e-10 in the tangential force and the
-//     spring's state (one bound for every quantity of an adhesive contact).
+//     the Coulomb limit's scale was taken as well (which can only lower them).
 constexpr double stiffness_bound = 1e-12, contact_radius_bound = 1e-13, damped_force_bound = 1e-13,
                  effect_state_bound = 1e-13;
 // The measurements of the force of the bare law and with the tangential spring (kogut_etsion 2.0e-15,
 // jackson_green 1.1e-15), of the tangential force (4.9e-16) and of the law's state (0: the largest overlap is an
-// input) are within the stated 1e-14.
-constexpr double adhesive_bound = 1e-6;
+// input) are within the stated 1e-14. With adhesion (JKR, DMT) these laws take the scalar kernel
+// (core/src/vector_batch.cpp declines them: the curve's square-root end turned their ulp into up to 2.3e-8): bit
+// for bit, no bound.
 
 inline bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 

@@ -340,9 +340,10 @@ EPC_API int32_t epc_contact_set_state(epc_contact* contact, const double* state,
  * Thread rule: concurrent calls on the same law are fine if their state and output arrays do not overlap.
  * Vector kernel: on x86-64 the laws hertz, thornton, rathbone, walton_braun, luding, brake, kogut_etsion and jackson_green, bare or
  * with EPC_EFFECT_DAMPING, EPC_EFFECT_TANGENTIAL and/or EPC_EFFECT_ADHESION (JKR or DMT), run several contacts per instruction on the best
- * instruction set the CPU has (SSE4, AVX2 or AVX-512, chosen at run time); other laws, rolling resistance and other CPUs run the scalar kernel. Both give the same bits as epc_contact_update,
+ * instruction set the CPU has (SSE4, AVX2 or AVX-512, chosen at run time); other laws, rolling resistance, kogut_etsion and
+ * jackson_green with adhesion, and other CPUs run the scalar kernel. Both give the same bits as epc_contact_update,
  * except the vector kernel on kogut_etsion and jackson_green, whose fits take a vector exp, log and pow there: the
- * force within 1e-14 relative of the contact's largest force so far, the stiffness within 1e-12, with adhesion 1e-6
+ * force within 1e-14 relative of the contact's largest force so far, the stiffness within 1e-12
  * (docs/architecture.md). The
  * environment variable EPCONTACT_BATCH_KERNEL, read at every call, selects the path: "scalar" the scalar
  * kernel, "sse4", "avx2" or "avx512" at most that instruction set; unset (or any other value) the best available

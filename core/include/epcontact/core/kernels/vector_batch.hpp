@@ -38,7 +38,8 @@ enum class VectorResult { declined, invalid, done };
 
 // On the requested level: the vector validation pass over every contact (the fast rules of batch.hpp and the
 // composite's state_valid, lane-generic) and, only if all are valid, the vector kernel. `effects`: 0, damping,
-// the tangential spring, adhesion, or any of them together (rolling declines). The view's shape must have been checked.
+// the tangential spring, adhesion, or any of them together (rolling declines, and adhesion on jackson_green and
+// kogut_etsion: vector_batch.cpp says why). The view's shape must have been checked.
 VectorResult vector_batch(const Hertz::Parameters& p, std::int32_t effects, const EffectParameters& e,
                           double max_overlap_ratio, const BatchView& b);
 VectorResult vector_batch(const Thornton::Parameters& p, std::int32_t effects, const EffectParameters& e,
