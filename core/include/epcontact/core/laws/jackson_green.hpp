@@ -166,6 +166,24 @@ struct JacksonGreen : MaxOverlapHistory {
         const mask_t<T> fitted = active & r.plastic;
         if (!any(fitted)) return r;
         const T critical_force = hertz_constant(p.pair.effective_modulus, radius) * critical * root(critical);
+        if constexpr (is_one_contact<T>) {
+            // One contact (fitted, so past δ_c): the piece its x is on, with branches (evaluate_junction); the
+            // radius factor from the fit's evaluation when it ran, else its own power past 1.9 δ_c.
+            const double x = overlap / critical;
+            double factor = 1.0;
+            bool fit_ran = false;
+            const FitValue f = evaluate_junction(p.junction, x, hertz_fit<double>, [&](double y) {
+                const Fit<double> fit = published_fit_lanes(p, y);
+                factor = fit.radius_factor;
+                fit_ran = true;
+                return fit.f;
+            });
+            if (!fit_ran && x > hertz_limit) factor = radius_factor(p, power_base(x));
+            r.force = critical_force * f.value;
+            r.stiffness = critical_force / critical * f.slope;
+            r.contact_radius = h.contact_radius * factor;
+            return r;
+        }
         // Lanes not fitted compute at x = 2 (a valid argument; their values are not selected).
         const T x = choose(fitted, overlap / critical, T(2.0));
         BasicFitValue<T> left, right;

@@ -97,6 +97,13 @@ struct KogutEtsion : MaxOverlapHistory {
     // computed only if some lane needs it.
     template <class T>
     static BasicFitValue<T> loading_fit(const Parameters& p, T x) {
+        if constexpr (is_one_contact<T>) {
+            // One contact: the one junction its x is at, with branches (evaluate_junction).
+            if (x < p.junctions[0].end) return evaluate_junction(p.junctions[0], x, hertz_fit<double>, low_fit);
+            if (x < p.junctions[1].end) return evaluate_junction(p.junctions[1], x, low_fit, high_fit);
+            const double slope = p.plastic_slope;
+            return evaluate_junction(p.junctions[2], x, high_fit, [slope](double y) { return FitValue{slope * y, slope}; });
+        }
         using M = mask_t<T>;
         const FitJunction& j0 = p.junctions[0];
         const FitJunction& j1 = p.junctions[1];

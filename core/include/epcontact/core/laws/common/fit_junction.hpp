@@ -100,30 +100,41 @@ mask_t<T> needs_right(const FitJunction& j, T x) {
     return j.blend_width == 0.0 ? !(x < j.end) : x > j.published;
 }
 
-// The joined curve at x > 0 from the two pieces' values there (lane-generic; a piece a lane does not need may hold
-// anything). Left of the junction it is a, right of it b, and in a blend window the blend of their logarithms,
-// computed only when some lane is in it (kernels/lane_math.hpp's lane_log and lane_exp: glibc's for one contact).
+// The blend of the two pieces' logarithms at x in the window (x_j, x_j e^W) (lane-generic; kernels/lane_math.hpp's
+// lane_log and lane_exp: glibc's for one contact).
 template <class T>
-BasicFitValue<T> joined_fit(const FitJunction& j, T x, const BasicFitValue<T>& fa, const BasicFitValue<T>& fb) {
-    if (j.blend_width == 0.0) return choose(x < j.end, fa, fb);
-    BasicFitValue<T> r = choose(x <= j.published, fa, fb);
-    const mask_t<T> window = (x > j.published) & (x < j.end);
-    if (!some(window)) return r;
+BasicFitValue<T> blended_fit(const FitJunction& j, T x, const BasicFitValue<T>& fa, const BasicFitValue<T>& fb) {
     const T t = lane_log(x / j.published) / j.blend_width;
     const T s = t * t * (3.0 - 2.0 * t);
     const T ds_dx = 6.0 * t * (1.0 - t) / (x * j.blend_width);
     const T log_ratio = lane_log(fb.value / fa.value);
-    BasicFitValue<T> blend;
-    blend.value = lane_exp((1.0 - s) * lane_log(fa.value) + s * lane_log(fb.value));
-    blend.slope = blend.value * ((1.0 - s) * fa.slope / fa.value + s * fb.slope / fb.value + ds_dx * log_ratio);
-    return choose(window, blend, r);
+    BasicFitValue<T> r;
+    r.value = lane_exp((1.0 - s) * lane_log(fa.value) + s * lane_log(fb.value));
+    r.slope = r.value * ((1.0 - s) * fa.slope / fa.value + s * fb.slope / fb.value + ds_dx * log_ratio);
+    return r;
 }
 
-// The same for one x with the pieces as functions (law creation and tests).
+// The joined curve at x > 0 from the two pieces' values there (lane-generic; a piece a lane does not need may hold
+// anything). Left of the junction it is a, right of it b, and in a blend window the blend above, computed only when
+// some lane is in it.
+template <class T>
+BasicFitValue<T> joined_fit(const FitJunction& j, T x, const BasicFitValue<T>& fa, const BasicFitValue<T>& fb) {
+    if (j.blend_width == 0.0) return choose(x < j.end, fa, fb);
+    const BasicFitValue<T> r = choose(x <= j.published, fa, fb);
+    const mask_t<T> window = (x > j.published) & (x < j.end);
+    if (!some(window)) return r;
+    return choose(window, blended_fit(j, x, fa, fb), r);
+}
+
+// The same for one x with the pieces as functions, each evaluated only where the curve takes it: one contact (the
+// handle and the scalar batch: branches instead of the masks and selects above, which cost a contact instructions)
+// and law creation.
 template <class Left, class Right>
 FitValue evaluate_junction(const FitJunction& j, double x, Left a, Right b) {
-    const FitValue fa = needs_left(j, x) ? a(x) : FitValue{}, fb = needs_right(j, x) ? b(x) : FitValue{};
-    return joined_fit(j, x, fa, fb);
+    if (j.blend_width == 0.0) return x < j.end ? a(x) : b(x);
+    if (x <= j.published) return a(x);
+    if (x >= j.end) return b(x);
+    return blended_fit(j, x, a(x), b(x));
 }
 
 }  // namespace epcontact
