@@ -147,7 +147,8 @@ struct KogutEtsion : MaxOverlapHistory {
     }
 
     // Every branch is evaluated and selected by masks (lane-generic, kernels/lanes.hpp: the handle, the scalar and
-    // the vector batch kernel all run this code), except that a branch no lane is on is skipped (any(mask)).
+    // the vector batch kernel all run this code), except that a branch no lane is on is skipped (any(mask)) and that
+    // one contact takes the virgin curve at δ or at δ_m by a branch (below).
     template <class T>
     static LaneResponse<T> update_lanes(const Parameters& p, T radius, T overlap, std::array<T, state_size>& s) {
         using M = mask_t<T>;
@@ -167,11 +168,8 @@ struct KogutEtsion : MaxOverlapHistory {
         }
         const M unloading = below & yielded;
         const M on_virgin = loading_now | (below & (!yielded));
-        // A contact needs the virgin curve either at δ (on it) or at δ_m (unloading), never both: one evaluation.
-        const Loading<T> at_max = loading(p, radius, choose(unloading, dmax, overlap), on_virgin | unloading);
-        const Loading<T>& virgin = at_max;
-        LaneResponse<T> unloaded = r;
-        if (any(unloading)) {
+        // The unloading curve from the virgin curve's point at δ_m (its force and contact radius, not its slope).
+        const auto unload = [&](const Loading<T>& at_max) {
             T residual = zero, exponent(1.5);
             if (p.unloading == etsion_kligerman_kadin) {
                 // Lanes not unloading compute at x_m = 2 (a valid argument; their values are not selected).
@@ -182,8 +180,20 @@ struct KogutEtsion : MaxOverlapHistory {
                 const T hertz_force = hertz_constant(p.pair.effective_modulus, radius) * dmax * root(dmax);
                 residual = dmax * (1.0 - at_max.force / hertz_force);
             }
-            unloaded = unloading_lanes(
+            return unloading_lanes(
                 BasicUnloadingCurve<T>{dmax, at_max.force, at_max.contact_radius, residual, exponent}, overlap);
+        };
+        // A contact needs the virgin curve either at δ (on it) or at δ_m (unloading), never both. A vector evaluates
+        // it once, at δ or δ_m lane by lane; one contact (T = double) branches, so that at δ_m the curve's slope,
+        // which unloading does not use, is not computed (the compiler drops it).
+        Loading<T> virgin{zero, zero, zero, M(loading_now)};
+        LaneResponse<T> unloaded = r;
+        if constexpr (is_one_contact<T>) {
+            if (on_virgin) virgin = loading(p, radius, overlap, true);
+            if (unloading) unloaded = unload(loading(p, radius, dmax, true));
+        } else {
+            virgin = loading(p, radius, choose(unloading, dmax, overlap), on_virgin | unloading);
+            if (any(unloading)) unloaded = unload(virgin);
         }
         s[max_overlap] = choose(loading_now, overlap, dmax);
         select_virgin_or_unloading(r, on_virgin, unloading, virgin, unloaded);
