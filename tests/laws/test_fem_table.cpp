@@ -160,8 +160,9 @@ TEST(FemTableCatalogue, IdNameAndState) {
         EXPECT_EQ(lawref::create_status(EPC_LAW_FEM_TABLE, lawref::steel_on_flat(), {bad}), EPC_ERR_INVALID_ARGUMENT)
             << bad;
         EXPECT_NE(std::string(epc_last_error()).find("parameters[0]"), std::string::npos) << epc_last_error();
-        if (!std::isnan(bad))
+        if (!std::isnan(bad)) {
             EXPECT_NE(std::string(epc_last_error()).find("calibration"), std::string::npos) << epc_last_error();
+        }
     }
     EXPECT_EQ(lawref::create_status(EPC_LAW_FEM_TABLE, lawref::steel_on_flat(), {1.0, 1.0}), EPC_ERR_INVALID_ARGUMENT);
     // A missing yield stress is rejected by name.
@@ -415,6 +416,40 @@ static std::vector<std::string> table_inputs(const char* header) {
     return out;
 }
 
+// The bounds every grid case of a finite-strain table meets (loading_max: the raw FEM's sawtooth decides it).
+void expect_grid_case_reproduced(const std::string& name, int table, double loading_max) {
+    const Errors e = compare(hemisphere + name, "fit", table, table2_top);
+    EXPECT_LE(e.loading_rms, 0.006) << name;
+    EXPECT_LE(e.loading_max, loading_max) << name;
+    EXPECT_LE(e.elastic_max, 0.006) << name;
+    EXPECT_LE(e.residual, 0.015) << name;
+    EXPECT_LE(e.unloading_shape, 0.02) << name;
+    EXPECT_LE(e.unloading, 0.025) << name;
+    EXPECT_LE(e.reloading_shape, 0.02) << name;
+    EXPECT_LE(e.reloading, 0.025) << name;
+    EXPECT_GE(e.residuals, 3) << name;
+}
+
+// Measured limits of a table on the held-out cases (a case without its own limits takes r150_nu35's).
+struct HeldOutLimits {
+    double loading_max, loading_rms, residual, unloading, reloading;
+};
+void expect_held_out_within(int table, const std::map<std::string, HeldOutLimits>& limits) {
+    const std::vector<std::string> cases = hemisphere_cases("holdout");
+    ASSERT_GE(cases.size(), 3u);
+    for (const std::string& name : cases) {
+        const Errors e = compare(hemisphere + name, "holdout", table, table2_top);
+        const HeldOutLimits l = limits.count(name) ? limits.at(name) : limits.at("r150_nu35.csv");
+        EXPECT_LE(e.loading_max, l.loading_max) << name;
+        EXPECT_LE(e.loading_rms, l.loading_rms) << name;
+        EXPECT_LE(e.elastic_max, 0.006) << name;
+        EXPECT_LE(e.residual, l.residual) << name;
+        EXPECT_LE(e.unloading, l.unloading) << name;
+        EXPECT_LE(e.reloading, l.reloading) << name;
+        EXPECT_GE(e.residuals, 2) << name;
+    }
+}
+
 TEST(FemTable2AgainstFem, ReproducesTheGridCasesItIsBuiltFrom) {
     // The table holds the sawtooth-free trend of each case (the raw force carries an element-crossing sawtooth,
     // single points to ~2 %), the FEM residual overlaps and unloading shapes at the knots x_m = 1, 2, 5, 10, 20, 50,
@@ -426,45 +461,18 @@ TEST(FemTable2AgainstFem, ReproducesTheGridCasesItIsBuiltFrom) {
         cases.push_back(name);
     }
     ASSERT_GE(cases.size(), 7u);
-    for (const std::string& name : cases) {
-        const Errors e = compare(hemisphere + name, "fit", 2, table2_top);
-        EXPECT_LE(e.loading_rms, 0.006) << name;
-        EXPECT_LE(e.loading_max, 0.025) << name;
-        EXPECT_LE(e.elastic_max, 0.006) << name;
-        EXPECT_LE(e.residual, 0.015) << name;
-        EXPECT_LE(e.unloading_shape, 0.02) << name;
-        EXPECT_LE(e.unloading, 0.025) << name;
-        EXPECT_LE(e.reloading_shape, 0.02) << name;
-        EXPECT_LE(e.reloading, 0.025) << name;
-        EXPECT_GE(e.residuals, 3) << name;
-    }
+    for (const std::string& name : cases) expect_grid_case_reproduced(name, 2, 0.025);
 }
 
 TEST(FemTable2AgainstFem, HeldOutCases) {
     // Measured limits (the target is 2 % of F_max; see core/calibration/README.md for what misses it and why):
     // r150_nu35 lies between grid rows that have data up to its 200 δ_y; r60_nu22 leans on the E/σ_y = 30 row,
     // whose FEM stops at δ/R = 0.1 (17 δ_y), so at 20–70 δ_y it is the table's continuation of that row.
-    struct Limits {
-        double loading_max, loading_rms, residual, unloading, reloading;
-    };
-    const std::map<std::string, Limits> limits = {
+    expect_held_out_within(2, {
         {"r150_nu35.csv", {0.037, 0.007, 0.01, 0.035, 0.035}},  // measured 3.51, 0.66, 0.88, 3.37, 3.36 %
         {"r60_nu22.csv", {0.055, 0.012, 0.04, 0.10, 0.04}},     // measured 5.12, 1.04, 3.46, 9.42, 3.55 %
         {"r500_nu30.csv", {0.022, 0.006, 0.006, 0.012, 0.007}}, // measured 2.00, 0.46, 0.40, 0.88, 0.42 %
-    };
-    const std::vector<std::string> cases = hemisphere_cases("holdout");
-    ASSERT_GE(cases.size(), 3u);
-    for (const std::string& name : cases) {
-        const Errors e = compare(hemisphere + name, "holdout", 2, table2_top);
-        const Limits l = limits.count(name) ? limits.at(name) : limits.at("r150_nu35.csv");
-        EXPECT_LE(e.loading_max, l.loading_max) << name;
-        EXPECT_LE(e.loading_rms, l.loading_rms) << name;
-        EXPECT_LE(e.elastic_max, 0.006) << name;
-        EXPECT_LE(e.residual, l.residual) << name;
-        EXPECT_LE(e.unloading, l.unloading) << name;
-        EXPECT_LE(e.reloading, l.reloading) << name;
-        EXPECT_GE(e.residuals, 2) << name;
-    }
+    });
 }
 
 TEST(FemTable2AgainstFem, BeyondTheTableTheErrorIsReportedNotHidden) {
@@ -486,45 +494,19 @@ TEST(FemTable3AgainstFem, ReproducesEveryGridCase) {
         EXPECT_NE(std::find(inputs.begin(), inputs.end(), name), inputs.end())
             << name << ": a grid case that is not in table 3 (run make_fem_table.py --number 3)";
     ASSERT_GE(inputs.size(), 14u);
-    for (const std::string& name : inputs) {
-        const Errors e = compare(hemisphere + name, "fit", 3, table2_top);
-        EXPECT_LE(e.loading_rms, 0.006) << name;
-        EXPECT_LE(e.loading_max, 0.027) << name;  // measured 2.58 % (r300_nu15, the sawtooth), else <= 2.31 %
-        EXPECT_LE(e.elastic_max, 0.006) << name;
-        EXPECT_LE(e.residual, 0.015) << name;
-        EXPECT_LE(e.unloading_shape, 0.02) << name;
-        EXPECT_LE(e.unloading, 0.025) << name;
-        EXPECT_LE(e.reloading_shape, 0.02) << name;
-        EXPECT_LE(e.reloading, 0.025) << name;
-        EXPECT_GE(e.residuals, 3) << name;
-    }
+    // loading: measured 2.58 % (r300_nu15, the sawtooth), else <= 2.31 %
+    for (const std::string& name : inputs) expect_grid_case_reproduced(name, 3, 0.027);
 }
 
 TEST(FemTable3AgainstFem, HeldOutCases) {
     // Measured limits. Against table 2 the ν = 0.15 column now has FEM at E/σ_y 300 and 1000 where table 2 filled
     // it from the ν-effect of other rows, and E/σ_y 1000 is a row: r60_nu22 and r150_nu35 (ν between 0.15 and 0.3,
     // 0.3 and 0.45) come closer (loading 5.12 -> 3.21 %, 3.51 -> 2.76 %; r60's unloading 9.42 -> 5.33 % of F_max).
-    struct Limits {
-        double loading_max, loading_rms, residual, unloading, reloading;
-    };
-    const std::map<std::string, Limits> limits = {
+    expect_held_out_within(3, {
         {"r150_nu35.csv", {0.029, 0.007, 0.01, 0.035, 0.035}},  // measured 2.76, 0.60, 0.88, 3.36, 3.36 %
         {"r60_nu22.csv", {0.034, 0.008, 0.02, 0.056, 0.01}},    // measured 3.21, 0.73, 1.76, 5.33, 0.85 %
         {"r500_nu30.csv", {0.022, 0.005, 0.006, 0.008, 0.004}}, // measured 2.03, 0.45, 0.48, 0.67, 0.26 %
-    };
-    const std::vector<std::string> cases = hemisphere_cases("holdout");
-    ASSERT_GE(cases.size(), 3u);
-    for (const std::string& name : cases) {
-        const Errors e = compare(hemisphere + name, "holdout", 3, table2_top);
-        const Limits l = limits.count(name) ? limits.at(name) : limits.at("r150_nu35.csv");
-        EXPECT_LE(e.loading_max, l.loading_max) << name;
-        EXPECT_LE(e.loading_rms, l.loading_rms) << name;
-        EXPECT_LE(e.elastic_max, 0.006) << name;
-        EXPECT_LE(e.residual, l.residual) << name;
-        EXPECT_LE(e.unloading, l.unloading) << name;
-        EXPECT_LE(e.reloading, l.reloading) << name;
-        EXPECT_GE(e.residuals, 2) << name;
-    }
+    });
     // Beyond every grid case's data (r150_nu35 to 422 δ_y) the table's tangent, as for table 2.
     const Errors beyond = compare(std::string(hemisphere) + "r150_nu35.csv", "holdout", 3, table2_top);
     EXPECT_LE(beyond.loading_max_beyond, 0.12);  // measured 11.2 %
