@@ -40,3 +40,6 @@ target_link_libraries(epc_bench_vector PRIVATE epc_bench_plain_hertz Threads::Th
 # A deterministic batch run through the C ABI for instruction profiles (callgrind; profile_batch.c says how).
 add_executable(epc_profile_batch profile_batch.c)
 target_link_libraries(epc_profile_batch PRIVATE epcontact m)
+# The same for one contact per call (the handle path; profile_handle.cpp says how).
+add_executable(epc_profile_handle profile_handle.cpp)
+target_link_libraries(epc_profile_handle PRIVATE epcontact)
