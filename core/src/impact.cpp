@@ -61,7 +61,8 @@ TimeScales time_scales(const AnyLaw& law, const Parameters& p, double radius, do
     if constexpr (C::has_adhesion) {
         const double well = 2.0 * jkr_overlap_scale(p.pair.effective_modulus, law.effect_parameters.work_of_adhesion,
                                                     radius);
-        const double well_stiffness = 2.0 * p.pair.effective_modulus * std::sqrt(radius * std::min(well, law.max_overlap_ratio * radius));
+        const double well_stiffness =
+            2.0 * p.pair.effective_modulus * std::sqrt(radius * std::min(well, law.max_overlap_ratio * radius));
         const double well_time = M_PI * std::sqrt(mass / well_stiffness);
         if (std::isfinite(well_time)) shorter = std::min(shorter, well_time);
     }

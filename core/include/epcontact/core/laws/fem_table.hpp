@@ -108,9 +108,19 @@ struct FemTable {
     static constexpr int max_nx = std::max({Table1::nx, Table2::nx, Table3::nx});
     static constexpr int max_nxm = std::max({Table1::nxm, Table2::nxm, Table3::nxm});
     static constexpr int max_ns = std::max({Table1::ns, Table2::ns, Table3::ns});
-    // Tables 2 and 3 (the whole-hemisphere, finite-strain FEM) carry the finite-sphere factor; table 1 does not.
+    // Tables 2 and 3 (the whole-hemisphere, finite-strain FEM) blend the materials in ε and carry the finite-sphere
+    // factor; table 1 does neither.
     template <class T>
     static constexpr bool finite_sphere = !std::is_same_v<T, Table1>;
+    // Calls f with the table the law's calibration selects (a value of its type: the tables are static data).
+    template <class F>
+    static decltype(auto) with_table(int calibration, F&& f) {
+        switch (calibration) {
+        case 1: return f(Table1{});
+        case 2: return f(Table2{});
+        default: return f(Table3{});
+        }
+    }
 
     struct Parameters {
         using law = FemTable;
@@ -198,31 +208,24 @@ struct FemTable {
         const int choice = static_cast<int>(read_parameter<FemTable>(setup, 0));
         p.calibration = choice == 0 ? newest_calibration : choice;
         p.size_term = 0.0;
-        int j;
-        double w_nu;
-        if (p.calibration == 1)
-            blend<Table1, false>(p, lambda, body.poisson_ratio, j, w_nu);
-        else if (p.calibration == 2)
-            blend_finite_sphere<Table2>(p, body, lambda, j, w_nu);
-        else
-            blend_finite_sphere<Table3>(p, body, lambda, j, w_nu);
-        // Exact anchors (the blend of equal values may differ from them in the last bit).
-        p.f[0] = 1.0;
-        p.df[0] = 1.5;
-        p.rho[0] = 0.0;
-        if (p.calibration == 1)
-            set_residual_tail<Table1>(p);
-        else if (p.calibration == 2)
-            set_residual_tail<Table2>(p);
-        else
-            set_residual_tail<Table3>(p);
+        with_table(p.calibration, [&](auto table) {
+            using T = decltype(table);
+            int j;
+            double w_nu;
+            blend<T, finite_sphere<T>>(p, lambda, body.poisson_ratio, j, w_nu);
+            if constexpr (finite_sphere<T>) p.size_term = finite_sphere_term<T>(p, body, lambda, j, w_nu);
+            // Exact anchors (the blend of equal values may differ from them in the last bit).
+            p.f[0] = 1.0;
+            p.df[0] = 1.5;
+            p.rho[0] = 0.0;
+            set_residual_tail<T>(p);
+        });
         return p;
     }
 
-    // The blend of a finite-strain table (2 or 3) and its finite-sphere term.
+    // K of a finite-strain table's finite-sphere factor 1 + K h(x), for the ν column pair j, w_nu of the blend.
     template <class T>
-    static void blend_finite_sphere(Parameters& p, const YieldingBody& body, double lambda, int& j, double& w_nu) {
-        blend<T, true>(p, lambda, body.poisson_ratio, j, w_nu);
+    static double finite_sphere_term(const Parameters& p, const YieldingBody& body, double lambda, int j, double w_nu) {
         // K = κ(ν) √ε: κ linear in ν between the columns (clamped, the weights of the blend), √ε of the flat
         // problem of the yielding body, √(δ_y/R*) E*/E' (exact on a rigid flat and for identical spheres),
         // taken at the softest tabulated E/σ_y when the material is softer (no extrapolation in material).
@@ -231,7 +234,7 @@ struct FemTable {
         const double lambda_soft = std::log(T::e_over_sigma_y[0] / (1.0 - nu * nu));
         const double root_eps = p.root_yield_ratio * p.pair.effective_modulus / body.plane_strain_modulus *
                                 std::min(1.0, std::exp(lambda - lambda_soft));
-        p.size_term = kappa * root_eps;
+        return kappa * root_eps;
     }
 
     // Cubic Hermite on [x0, x0 + h] with values y0, y1 and slopes m0, m1 at t = (x − x0)/h: value and d/dx.
@@ -387,11 +390,7 @@ struct FemTable {
         return out;
     }
     static NormalResponse update(const Parameters& p, double radius, double overlap, State& s) {
-        switch (p.calibration) {
-        case 1: return update_with<Table1>(p, radius, overlap, s);
-        case 2: return update_with<Table2>(p, radius, overlap, s);
-        default: return update_with<Table3>(p, radius, overlap, s);
-        }
+        return with_table(p.calibration, [&](auto table) { return update_with<decltype(table)>(p, radius, overlap, s); });
     }
 };
 
